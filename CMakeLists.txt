@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+project(rotordrop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Debian's Simbody 3.7 was compiled without NDEBUG, and the layout of
+# SimTK::CacheEntryInfo (and other State internals) depends on NDEBUG. Code
+# compiled with -DNDEBUG against it corrupts the State and crashes in
+# realizeTopology(). So no build type of ours may define NDEBUG.
+foreach(flags_var CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO
+                  CMAKE_CXX_FLAGS_MINSIZEREL CMAKE_CXX_FLAGS_DEBUG CMAKE_CXX_FLAGS)
+  string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " " ${flags_var} "${${flags_var}}")
+endforeach()
+
+find_package(Simbody 3.7 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+
+include(GNUInstallDirs)
+add_subdirectory(plugin)
+add_subdirectory(apps)
+
+option(ROTORDROP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ROTORDROP_BUILD_BENCHMARKS "Build the benchmark apps (needs libbenchmark-dev)" ON)
+if(ROTORDROP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROTORDROP_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmarks)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

@@ -1,0 +1,52 @@
+# One library per layer, so the data flows one way:
+#   rotordrop_model (XML -> plain structs) -> rotordrop (Simbody plugin)
+#   rotordrop_model -> rotordrop_direct (independent formulation, no Simbody)
+#   trajectory + model -> rotordrop_analysis (metrics, plots)
+# Sources are globbed per layer so that each layer owns its own folder.
+
+function(rotordrop_layer target folder)
+  file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}/*.cpp)
+  list(APPEND layer_sources ${ARGN})
+  add_library(${target} ${layer_sources})
+  add_library(rotordrop::${target} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+file(GLOB trajectory_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/*.cpp)
+rotordrop_layer(rotordrop_model model ${trajectory_sources})
+target_link_libraries(rotordrop_model PRIVATE tinyxml2::tinyxml2)
+
+rotordrop_layer(rotordrop simbody)
+target_include_directories(rotordrop PUBLIC
+  $<BUILD_INTERFACE:${Simbody_INCLUDE_DIR}>)
+target_link_libraries(rotordrop PUBLIC rotordrop_model ${Simbody_LIBRARIES})
+
+rotordrop_layer(rotordrop_direct direct)
+target_link_libraries(rotordrop_direct PUBLIC rotordrop_model Eigen3::Eigen)
+
+rotordrop_layer(rotordrop_analysis analysis)
+target_link_libraries(rotordrop_analysis PUBLIC rotordrop_model Eigen3::Eigen)
+
+install(TARGETS rotordrop_model rotordrop rotordrop_direct rotordrop_analysis
+        EXPORT rotordropTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/rotordrop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+include(CMakePackageConfigHelpers)
+set(ROTORDROP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rotordrop)
+install(EXPORT rotordropTargets NAMESPACE rotordrop:: DESTINATION ${ROTORDROP_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rotordropConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rotordropConfig.cmake
+  INSTALL_DESTINATION ${ROTORDROP_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rotordropConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordropConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/rotordropConfigVersion.cmake
+        DESTINATION ${ROTORDROP_CMAKE_DIR})

@@ -1,0 +1,191 @@
+#pragma once
+// The validated description of a rotor-drop model: plain structs in SI units,
+// independent of Simbody and of XML. Everything downstream (the Simbody
+// builder, the direct formulation, metrics) reads only this.
+//
+// Coordinates: the rotor axis is z; every body moves in the x-y plane.
+// Lateral positions are those of a body's geometric centre relative to the
+// housing centre line. Spin is positive about +z.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rotordrop {
+
+/// A rigid rotor station (lumped shaft mass) with lateral x, y and spin.
+struct StationDescription {
+  std::string name;
+  double mass_kg = 0;
+  /// Polar moment of inertia about the centre of mass.
+  double polar_inertia_kg_m2 = 0;
+  /// Distance of the centre of mass from the geometric centre (unbalance e_u),
+  /// along the body's own x axis.
+  double unbalance_eccentricity_m = 0;
+  /// Radius of the shaft surface that touches rings at this station.
+  double shaft_radius_m = 0;
+  double initial_spin_rad_s = 0;
+  int source_line = 0;
+};
+
+/// An auxiliary-bearing inner race: a free body in the plane with its own spin.
+struct RaceDescription {
+  std::string name;
+  double mass_kg = 0;
+  double polar_inertia_kg_m2 = 0;
+  double initial_spin_rad_s = 0;
+  int source_line = 0;
+};
+
+/// Eight-coefficient linearized fluid-film bearing between a station and the
+/// housing: F = -K r - C v with r = (x, y).
+struct FluidFilmBearingDescription {
+  std::string name;
+  std::string station;
+  double kxx_N_m = 0, kxy_N_m = 0, kyx_N_m = 0, kyy_N_m = 0;
+  double cxx_N_s_m = 0, cxy_N_s_m = 0, cyx_N_s_m = 0, cyy_N_s_m = 0;
+  int source_line = 0;
+};
+
+/// Active magnetic bearing modelled as an isotropic spring-damper to the
+/// housing; it can fail (all force removed) at a scheduled time.
+struct MagneticBearingDescription {
+  std::string name;
+  std::string station;
+  double stiffness_N_m = 0;
+  double damping_N_s_m = 0;
+  int source_line = 0;
+};
+
+/// Elastic shaft through an ordered chain of stations. Lateral bending acts on
+/// each consecutive triple (a, b, c) through the curvature d = r_a - 2 r_b + r_c:
+/// F = -Ks [1 -2 1]^T d - Cs [1 -2 1]^T d_dot (the paper's eq. 1 for three
+/// stations). Torsion acts between neighbours: T = -Kst (th_a - th_b) - Cst (w_a - w_b).
+struct ShaftCouplingDescription {
+  std::string name;
+  std::vector<std::string> stations;  // at least two; bending needs three
+  double bending_stiffness_N_m = 0;
+  double bending_damping_N_s_m = 0;
+  double torsional_stiffness_N_m_rad = 0;
+  double torsional_damping_N_m_s_rad = 0;
+  int source_line = 0;
+};
+
+/// Support of a race in the housing: lateral spring-damper Kb, Cb to the
+/// housing, torsional viscous damping Cbt on race spin, and a rolling drag
+/// torque mu_brg * |F_support| * R_drag opposing race spin.
+struct RaceSupportDescription {
+  std::string name;
+  std::string race;
+  double stiffness_N_m = 0;
+  double damping_N_s_m = 0;
+  double torsional_damping_N_m_s_rad = 0;
+  double drag_coefficient = 0;  // mu_brg, dimensionless
+  double drag_radius_m = 0;     // R in mu_brg * N * R
+  int source_line = 0;
+};
+
+enum class NormalForceLaw {
+  LinearSpringDamper,  // N = Kc d + Cc d_dot
+  HertzHuntCrossley,   // N = Kc d^n (1 + 3/2 alpha d_dot)
+  HertzViscous,        // N = Kc d^n + Cc d_dot
+};
+
+enum class FrictionLaw {
+  None,              // no tangential force
+  ElasticStickSlip,  // bristle (elastic anchor) state, static/kinetic coefficients
+  Stribeck,          // velocity-regularized Coulomb with a Stribeck peak, no state
+};
+
+/// Compliant contact of a station's shaft inside a ring: either a race body or,
+/// when ring is empty, a ring fixed in the housing (e.g. a journal-bearing bore).
+/// Penetration d = |r_shaft - r_ring| - clearance; force only while d > 0 and
+/// never pulling.
+struct RingContactDescription {
+  std::string name;
+  std::string station;
+  std::string race;  // empty: fixed ring in the housing
+  double radial_clearance_m = 0;
+
+  NormalForceLaw normal_law = NormalForceLaw::LinearSpringDamper;
+  double contact_stiffness = 0;     // N/m for linear, N/m^n for Hertz
+  double hertz_exponent = 1.0;      // n (1.5 for Hertz point/line approx.)
+  double contact_damping_N_s_m = 0;  // Cc, linear and HertzViscous
+  double hunt_crossley_damping_s_m = 0;  // alpha, HertzHuntCrossley
+
+  FrictionLaw friction_law = FrictionLaw::ElasticStickSlip;
+  double static_friction = 0;   // mu_s
+  double kinetic_friction = 0;  // mu_d
+  /// Elastic anchor (bristle) stiffness and damping in the tangential direction.
+  double stick_stiffness_N_m = 1e8;
+  double stick_damping_N_s_m = 3e4;
+  /// Time constant with which the friction limit moves between mu_s and mu_d.
+  double slip_transition_time_s = 1e-4;
+  /// Stribeck law: velocity scale of the regularization and of the peak.
+  double stribeck_velocity_m_s = 0.01;
+  int source_line = 0;
+};
+
+/// At time_s, the listed elements (bearings, supports, contacts, couplings)
+/// stop producing force.
+struct FailureEvent {
+  double time_s = 0;
+  std::vector<std::string> elements;
+  int source_line = 0;
+};
+
+/// At time_s, the geometric centre of the named station or race is moved by
+/// (dx, dy) without changing its velocity: a controlled disturbance of the
+/// state, used to probe how sensitive the drop is to tiny differences.
+struct StatePerturbation {
+  double time_s = 0;
+  std::string body;
+  double dx_m = 0, dy_m = 0;
+  int source_line = 0;
+};
+
+enum class IntegratorKind {
+  RungeKuttaMersonAdaptive,  // error-controlled, accuracy
+  RungeKutta3Fixed,          // fixed step
+  RungeKuttaMersonFixed,     // fixed step
+  CPodes,                    // BDF/Adams, error-controlled
+  RungeKutta4Fixed,          // direct formulation: the paper's RK4
+  DormandPrinceAdaptive,     // direct formulation: embedded 5(4)
+};
+
+struct SimulationSettings {
+  double end_time_s = 0.3;
+  double output_interval_s = 1e-4;
+  IntegratorKind integrator = IntegratorKind::RungeKuttaMersonAdaptive;
+  double accuracy = 1e-6;      // relative accuracy for adaptive integrators
+  double fixed_step_s = 1e-5;  // step for fixed-step integrators
+  int source_line = 0;
+};
+
+/// A complete model. Names are unique across all elements.
+struct ModelDescription {
+  std::string title;
+  std::string source_file;
+  double gravity_m_s2[3] = {9.81, 0.0, 0.0};
+
+  std::vector<StationDescription> stations;
+  std::vector<RaceDescription> races;
+  std::vector<FluidFilmBearingDescription> fluid_film_bearings;
+  std::vector<MagneticBearingDescription> magnetic_bearings;
+  std::vector<ShaftCouplingDescription> shaft_couplings;
+  std::vector<RaceSupportDescription> race_supports;
+  std::vector<RingContactDescription> ring_contacts;
+  std::vector<FailureEvent> failures;
+  std::vector<StatePerturbation> perturbations;
+  SimulationSettings simulation;
+
+  /// Index of the station or race with this name, or -1.
+  int stationIndex(const std::string& name) const;
+  int raceIndex(const std::string& name) const;
+  /// Earliest failure time of the named element, if it is scheduled to fail.
+  std::optional<double> failureTime(const std::string& element) const;
+  /// Radius of the ring's inner surface: the station's shaft radius plus the clearance.
+  double ringRadius(const RingContactDescription& contact) const;
+};
+
+}  // namespace rotordrop

@@ -1,0 +1,31 @@
+#pragma once
+// Linearized fluid-film journal bearing (the 8 dynamic coefficients).
+
+#include "rotordrop/simbody/HousingSpringDamper.h"
+
+namespace rotordrop {
+
+/// Journal bearing force on a shaft station, relative to the bearing centre:
+///
+///   [Fx]     [Kxx Kxy] [x]   [Cxx Cxy] [x_dot]
+///   [Fy] = - [Kyx Kyy] [y] - [Cyx Cyy] [y_dot]
+///
+/// (x, y) is the station's Ground x-y offset from the bearing centre. The
+/// element can fail (film lost): then it applies nothing.
+class FluidFilmBearing : public FailableForce {
+ public:
+  struct Coefficients {
+    double kxx_N_m = 0, kxy_N_m = 0, kyx_N_m = 0, kyy_N_m = 0;
+    double cxx_N_s_m = 0, cxy_N_s_m = 0, cyx_N_s_m = 0, cyy_N_s_m = 0;
+  };
+  FluidFilmBearing(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& shaft,
+                   const SimTK::Vec3& station_in_shaft,
+                   const SimTK::Vec3& bearing_centre_in_ground,
+                   const Coefficients& coefficients);
+  FluidFilmBearing() = default;
+
+  /// The film force now (zero when failed), Ground x-y, N.
+  SimTK::Vec2 calcForce(const SimTK::State& state) const;
+};
+
+}  // namespace rotordrop

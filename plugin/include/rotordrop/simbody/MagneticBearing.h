@@ -1,0 +1,24 @@
+#pragma once
+// Active magnetic bearing as a linearized spring-damper that can fail.
+
+#include "rotordrop/simbody/HousingSpringDamper.h"
+
+namespace rotordrop {
+
+/// Closed-loop AMB force on a rotor station, isotropic in the lateral plane:
+///   F = -K_m r - C_m r_dot
+/// with r the station's Ground x-y offset from the bearing centre. Failing it
+/// (power loss) removes the whole force from that instant on.
+class MagneticBearing : public FailableForce {
+ public:
+  MagneticBearing(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& rotor,
+                  const SimTK::Vec3& station_in_rotor,
+                  const SimTK::Vec3& bearing_centre_in_ground, double stiffness_N_m,
+                  double damping_N_s_m);
+  MagneticBearing() = default;
+
+  /// The bearing force now (zero when failed), Ground x-y, N.
+  SimTK::Vec2 calcForce(const SimTK::State& state) const;
+};
+
+}  // namespace rotordrop

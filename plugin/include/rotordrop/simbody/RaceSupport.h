@@ -1,0 +1,30 @@
+#pragma once
+// Mounting of an auxiliary-bearing inner race in the housing.
+
+#include "rotordrop/simbody/FailableForce.h"
+
+namespace rotordrop {
+
+/// The race's rolling-element support, acting on the race body:
+///   F = -Kb r - Cb r_dot                       (r: race centre from housing centre)
+///   T = -Cbt w - mu_brg |F| R_drag sgn_e(w)    (sgn_e(w) = w / sqrt(w^2 + w_e^2))
+/// |F| is the load the rolling elements carry and R_drag the radius at which
+/// their rolling resistance acts; the regularized sign (w_e = 0.01 rad/s)
+/// keeps the drag continuous at rest. PE = 1/2 Kb |r|^2.
+class RaceSupport : public FailableForce {
+ public:
+  struct Properties {
+    double stiffness_N_m = 0;
+    double damping_N_s_m = 0;
+    double torsional_damping_N_m_s_rad = 0;
+    double drag_coefficient = 0;
+    double drag_radius_m = 0;
+  };
+  static constexpr double kDragRegularization_rad_s = 0.01;
+
+  RaceSupport(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& race,
+              const SimTK::Vec3& housing_centre_in_ground, const Properties& properties);
+  RaceSupport() = default;
+};
+
+}  // namespace rotordrop

@@ -1,0 +1,72 @@
+#pragma once
+// Compliant contact of a shaft inside a ring (auxiliary-bearing race or a
+// fixed bore), with normal Hertz-type force and stick-slip friction.
+
+#include "rotordrop/model/ModelDescription.h"
+#include "rotordrop/simbody/FailableForce.h"
+
+namespace rotordrop {
+
+/// Ring-in-ring contact between a shaft body and a ring body (a race, or
+/// Ground for a bore fixed in the housing). With r = r_shaft - r_ring,
+/// d = |r|, n = r/d, t = z x n and radial clearance c:
+///   penetration  delta = d - c,   rate delta_dot = n . (v_shaft - v_ring)
+///   normal force N = 0 for delta <= 0, else (never negative)
+///     linear:        max(0, Kc delta + Cc delta_dot)
+///     hertz:         max(0, Kc delta^n + Cc delta_dot)
+///     hunt-crossley: max(0, Kc delta^n (1 + 1.5 alpha delta_dot))
+/// Forces act at P = r_shaft + (R - delta/2) n on both bodies: -N n + Ft t on
+/// the shaft, the opposite on the ring (arms a_s = R - delta/2 and
+/// a_r = R + c + delta/2). Slip velocity of the shaft surface over the ring's:
+///   v = (v_shaft - v_ring) . t + w_shaft a_s - w_ring a_r.
+/// Friction (FrictionLaw):
+///   stick-slip: elastic anchor with deflection state s and sliding state sigma,
+///     L = (mu_s - (mu_s - mu_d) sigma) N,  f = k_t s + c_t v,
+///     Ft = -sat_L(f),  s_dot = (sat_L(f) - k_t s)/c_t,
+///     sigma_dot = ([|f| > L] - sigma)/tau;
+///   stribeck: Ft = -N tanh(4 v/v_st) (mu_d + (mu_s - mu_d) exp(-(v/v_st)^2));
+///   none: Ft = 0.
+/// The element owns two Z states (s in micrometres, so that the integrator's
+/// unit-scaled error control resolves it, and sigma). See docs/theory.md.
+class RingContact : public FailableForce {
+ public:
+  struct Properties {
+    double shaft_radius_m = 0;
+    double radial_clearance_m = 0;
+    NormalForceLaw normal_law = NormalForceLaw::LinearSpringDamper;
+    double contact_stiffness = 0;  // N/m for linear, N/m^n otherwise
+    double hertz_exponent = 1;
+    double contact_damping_N_s_m = 0;
+    double hunt_crossley_damping_s_m = 0;
+    FrictionLaw friction_law = FrictionLaw::ElasticStickSlip;
+    double static_friction = 0;
+    double kinetic_friction = 0;
+    double stick_stiffness_N_m = 1e8;
+    double stick_damping_N_s_m = 3e4;
+    double slip_transition_time_s = 1e-4;
+    double stribeck_velocity_m_s = 0.01;
+  };
+
+  /// What the contact is doing in a state (all zero forces when failed).
+  struct Report {
+    double penetration_m = 0;
+    double penetration_rate_m_s = 0;
+    double normal_force_N = 0;
+    double friction_force_N = 0;  // on the shaft, along t
+    double slip_velocity_m_s = 0;
+    SimTK::Vec2 normal{1, 0};     // from ring centre towards shaft centre
+    double shaft_arm_m = 0, ring_arm_m = 0;
+  };
+
+  RingContact(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& shaft,
+              const SimTK::Vec3& shaft_centre_in_shaft, const SimTK::MobilizedBody& ring,
+              const SimTK::Vec3& ring_centre_in_ring, const Properties& properties);
+  RingContact() = default;
+
+  Report calcReport(const SimTK::State& state) const;
+  /// Elastic anchor deflection s (m) and sliding state sigma (0 stick .. 1 slide).
+  double getAnchorDeflection(const SimTK::State& state) const;
+  double getSlidingState(const SimTK::State& state) const;
+};
+
+}  // namespace rotordrop

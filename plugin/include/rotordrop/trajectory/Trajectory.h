@@ -1,0 +1,67 @@
+#pragma once
+// A simulated time history in a form both engines produce and every
+// downstream tool (metrics, CSV, plots, comparison) reads. SI units.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace rotordrop {
+
+/// Lateral position of a body's geometric centre and its spin rate.
+struct BodySample {
+  double x_m = 0, y_m = 0;
+  double spin_rad_s = 0;
+};
+
+/// State of one ring contact: penetration (negative = open gap), normal force
+/// (>= 0) and slip velocity of the shaft surface relative to the ring surface
+/// along the spin direction at the contact point.
+struct ContactSample {
+  double penetration_m = 0;
+  double normal_force_N = 0;
+  double friction_force_N = 0;
+  double slip_velocity_m_s = 0;
+};
+
+struct TrajectorySample {
+  double time_s = 0;
+  std::vector<BodySample> stations;  // in model order
+  std::vector<BodySample> races;     // in model order
+  std::vector<ContactSample> contacts;  // in model order
+};
+
+/// Cost of producing a trajectory, as measured by the engine that made it.
+struct RunStatistics {
+  std::string engine;      // "simbody" or "direct"
+  std::string integrator;  // human-readable integrator name
+  double wall_time_s = 0;
+  long long steps_taken = 0;
+  long long rhs_evaluations = 0;  // force/derivative evaluations
+};
+
+struct Trajectory {
+  std::vector<std::string> station_names;
+  std::vector<std::string> race_names;
+  std::vector<std::string> contact_names;
+  std::vector<TrajectorySample> samples;
+  RunStatistics statistics;
+};
+
+/// CSV with one header row whose names carry units, e.g. "M1.x [m]".
+/// Columns: t, per station x, y, spin; per race x, y, spin; per contact
+/// penetration, normal_force, friction_force, slip_velocity.
+void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out);
+/// Reads what writeTrajectoryCsv wrote; body blocks whose owner is listed in
+/// race_names are races, the others stations. Throws std::runtime_error with
+/// "source:line:" on malformed input.
+Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
+                             const std::vector<std::string>& race_names);
+
+}  // namespace rotordrop
+
+#include <functional>
+namespace rotordrop {
+/// Called now and then during a run with the simulated time reached.
+using ProgressCallback = std::function<void(double time_s, double end_time_s)>;
+}  // namespace rotordrop

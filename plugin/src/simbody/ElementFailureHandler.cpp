@@ -1,0 +1,36 @@
+#include "rotordrop/simbody/ElementFailureHandler.h"
+
+namespace rotordrop {
+
+using namespace SimTK;
+
+namespace {
+Real scheduledTime(Real event_time, const State& state, bool include_current_time) {
+  const Real now = state.getTime();
+  return (event_time > now || (include_current_time && event_time == now)) ? event_time
+                                                                           : Infinity;
+}
+}  // namespace
+
+Real ElementFailureHandler::getNextEventTime(const State& state, bool includeCurrentTime) const {
+  return scheduledTime(failure_time_s_, state, includeCurrentTime);
+}
+
+void ElementFailureHandler::handleEvent(State& state, Real, bool& shouldTerminate) const {
+  for (const auto& element : elements_) element.setFailed(state, true);
+  shouldTerminate = false;
+}
+
+Real StatePerturbationHandler::getNextEventTime(const State& state, bool includeCurrentTime) const {
+  return scheduledTime(time_s_, state, includeCurrentTime);
+}
+
+void StatePerturbationHandler::handleEvent(State& state, Real, bool& shouldTerminate) const {
+  Vec3 q = body_.getQ(state);
+  q[1] += dx_m_;
+  q[2] += dy_m_;
+  body_.setQ(state, q);
+  shouldTerminate = false;
+}
+
+}  // namespace rotordrop

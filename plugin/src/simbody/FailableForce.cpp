@@ -1,0 +1,63 @@
+#include "rotordrop/simbody/FailableForce.h"
+
+#include <stdexcept>
+
+namespace rotordrop {
+
+using namespace SimTK;
+
+bool FailableForceImplementation::isFailed(const State& state) const {
+  return Value<bool>::downcast(state.getDiscreteVariable(subsystemIndex(), failed_index_));
+}
+
+void FailableForceImplementation::setFailed(State& state, bool failed) const {
+  Value<bool>::updDowncast(state.updDiscreteVariable(subsystemIndex(), failed_index_)) = failed;
+}
+
+void FailableForceImplementation::realizeTopology(State& state) const {
+  failed_index_ = state.allocateDiscreteVariable(subsystemIndex(), Stage::Dynamics,
+                                                 new Value<bool>(false));
+  allocateElementState(state);
+}
+
+void FailableForceImplementation::calcForce(const State& state,
+                                            Vector_<SpatialVec>& bodyForces,
+                                            Vector_<Vec3>&, Vector&) const {
+  if (isFailed(state)) {
+    freezeElementState(state);
+    return;
+  }
+  calcWorkingForce(state, bodyForces);
+}
+
+Real FailableForceImplementation::calcPotentialEnergy(const State& state) const {
+  return isFailed(state) ? 0 : calcWorkingPotentialEnergy(state);
+}
+
+bool FailableForce::isInstance(const Force& force) {
+  if (!Force::Custom::isInstanceOf(force)) return false;
+  // Handles carry no data, so viewing any Custom handle as a FailableForce is
+  // layout-safe; the implementation's dynamic type decides what it really is.
+  const auto& handle = static_cast<const FailableForce&>(force);
+  return dynamic_cast<const FailableForceImplementation*>(&handle.getImplementation()) != nullptr;
+}
+
+const FailableForce& FailableForce::downcast(const Force& force) {
+  if (!isInstance(force))
+    throw std::invalid_argument("force is not a rotordrop failable force element");
+  return static_cast<const FailableForce&>(force);
+}
+
+const FailableForceImplementation& FailableForce::failableImplementation() const {
+  return static_cast<const FailableForceImplementation&>(getImplementation());
+}
+
+bool FailableForce::isFailed(const State& state) const {
+  return failableImplementation().isFailed(state);
+}
+
+void FailableForce::setFailed(State& state, bool failed) const {
+  failableImplementation().setFailed(state, failed);
+}
+
+}  // namespace rotordrop

@@ -1,0 +1,22 @@
+#include "rotordrop/simbody/FluidFilmBearing.h"
+
+namespace rotordrop {
+
+using namespace SimTK;
+
+FluidFilmBearing::FluidFilmBearing(GeneralForceSubsystem& forces, const MobilizedBody& shaft,
+                                   const Vec3& station_in_shaft,
+                                   const Vec3& bearing_centre_in_ground,
+                                   const Coefficients& c)
+    : FailableForce(forces,
+                    new HousingSpringDamperImplementation(
+                        forces, shaft, station_in_shaft, bearing_centre_in_ground,
+                        Mat22(c.kxx_N_m, c.kxy_N_m, c.kyx_N_m, c.kyy_N_m),
+                        Mat22(c.cxx_N_s_m, c.cxy_N_s_m, c.cyx_N_s_m, c.cyy_N_s_m))) {}
+
+Vec2 FluidFilmBearing::calcForce(const State& state) const {
+  return static_cast<const HousingSpringDamperImplementation&>(getImplementation())
+      .calcLateralForce(state);
+}
+
+}  // namespace rotordrop

@@ -1,0 +1,186 @@
+#include "rotordrop/simbody/RingContact.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "PlanarKinematics.h"
+
+namespace rotordrop {
+
+using namespace SimTK;
+
+namespace {
+
+// The anchor deflection is stored in micrometres: Simbody's error control
+// treats a change of 1 in a z as significant, and a metre-scaled bristle
+// would be resolved to no better than the integrator accuracy in metres.
+constexpr double kAnchorUnit_m = 1e-6;
+
+class RingContactImplementation : public FailableForceImplementation {
+ public:
+  RingContactImplementation(const GeneralForceSubsystem& forces, const MobilizedBody& shaft,
+                            const Vec3& shaft_centre, const MobilizedBody& ring,
+                            const Vec3& ring_centre, const RingContact::Properties& p)
+      : FailableForceImplementation(forces), shaft_(shaft), shaft_centre_(shaft_centre),
+        ring_(ring), ring_centre_(ring_centre), properties_(p) {}
+
+  struct Evaluation {
+    RingContact::Report report;
+    Vec3 contact_point_in_ground;
+    double anchor_rate_m_s = 0;
+    double sliding_rate_1_s = 0;
+  };
+
+  double anchorDeflection(const State& state) const {
+    return state.getZ(subsystemIndex())[z_index_] * kAnchorUnit_m;
+  }
+  double slidingState(const State& state) const {
+    return state.getZ(subsystemIndex())[z_index_ + 1];
+  }
+
+  Evaluation evaluate(const State& state) const {
+    const auto& p = properties_;
+    Evaluation e;
+    auto& report = e.report;
+    const Vec3 shaft_centre = shaft_.findStationLocationInGround(state, shaft_centre_);
+    const Vec2 shaft_velocity = detail::lateral(shaft_.findStationVelocityInGround(state, shaft_centre_));
+    const Vec2 ring_velocity = detail::lateral(ring_.findStationVelocityInGround(state, ring_centre_));
+    const Vec2 offset = detail::lateral(shaft_centre - ring_.findStationLocationInGround(state, ring_centre_));
+    const double distance = offset.norm();
+    if (distance > 0) report.normal = offset / distance;
+    const Vec2& n = report.normal;
+    const Vec2 t(-n[1], n[0]);
+    const Vec2 relative_velocity = shaft_velocity - ring_velocity;
+
+    const double delta = distance - p.radial_clearance_m;
+    report.penetration_m = delta;
+    report.penetration_rate_m_s = ~n * relative_velocity;
+    report.shaft_arm_m = p.shaft_radius_m - 0.5 * delta;
+    report.ring_arm_m = p.shaft_radius_m + p.radial_clearance_m + 0.5 * delta;
+    report.slip_velocity_m_s = ~t * relative_velocity +
+                               detail::spinRate(state, shaft_) * report.shaft_arm_m -
+                               detail::spinRate(state, ring_) * report.ring_arm_m;
+    e.contact_point_in_ground = shaft_centre + report.shaft_arm_m * detail::spatial(n);
+
+    if (delta > 0) {
+      const double rate = report.penetration_rate_m_s;
+      double normal = 0;
+      switch (p.normal_law) {
+        case NormalForceLaw::LinearSpringDamper:
+          normal = p.contact_stiffness * delta + p.contact_damping_N_s_m * rate;
+          break;
+        case NormalForceLaw::HertzViscous:
+          normal = p.contact_stiffness * std::pow(delta, p.hertz_exponent) +
+                   p.contact_damping_N_s_m * rate;
+          break;
+        case NormalForceLaw::HertzHuntCrossley:
+          normal = p.contact_stiffness * std::pow(delta, p.hertz_exponent) *
+                   (1 + 1.5 * p.hunt_crossley_damping_s_m * rate);
+          break;
+      }
+      report.normal_force_N = std::max(0.0, normal);
+    }
+
+    const double N = report.normal_force_N;
+    const double v = report.slip_velocity_m_s;
+    switch (p.friction_law) {
+      case FrictionLaw::None:
+        break;
+      case FrictionLaw::Stribeck: {
+        const double ratio = v / p.stribeck_velocity_m_s;
+        report.friction_force_N =
+            -N * std::tanh(4 * ratio) *
+            (p.kinetic_friction + (p.static_friction - p.kinetic_friction) * std::exp(-ratio * ratio));
+        break;
+      }
+      case FrictionLaw::ElasticStickSlip: {
+        const double s = anchorDeflection(state);
+        const double sigma = slidingState(state);
+        const double limit =
+            (p.static_friction - (p.static_friction - p.kinetic_friction) * sigma) * N;
+        const double demand = p.stick_stiffness_N_m * s + p.stick_damping_N_s_m * v;
+        const double held = std::clamp(demand, -limit, limit);
+        report.friction_force_N = -held;
+        e.anchor_rate_m_s = (held - p.stick_stiffness_N_m * s) / p.stick_damping_N_s_m;
+        const double sliding_target = std::abs(demand) > limit ? 1.0 : 0.0;
+        e.sliding_rate_1_s = (sliding_target - sigma) / p.slip_transition_time_s;
+        break;
+      }
+    }
+    return e;
+  }
+
+ protected:
+  void allocateElementState(State& state) const override {
+    z_index_ = state.allocateZ(subsystemIndex(), Vector(2, 0.0));
+  }
+
+  void freezeElementState(const State& state) const override {
+    Vector& zdot = state.updZDot(subsystemIndex());
+    zdot[z_index_] = zdot[z_index_ + 1] = 0;
+  }
+
+  void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
+    const Evaluation e = evaluate(state);
+    Vector& zdot = state.updZDot(subsystemIndex());
+    zdot[z_index_] = e.anchor_rate_m_s / kAnchorUnit_m;
+    zdot[z_index_ + 1] = e.sliding_rate_1_s;
+    const auto& r = e.report;
+    if (r.normal_force_N == 0 && r.friction_force_N == 0) return;
+    const Vec2 t(-r.normal[1], r.normal[0]);
+    const Vec3 on_shaft = detail::spatial(-r.normal_force_N * r.normal + r.friction_force_N * t);
+    const Vec3& point = e.contact_point_in_ground;
+    shaft_.applyForceToBodyPoint(state, shaft_.findStationAtGroundPoint(state, point), on_shaft,
+                                 bodyForces);
+    ring_.applyForceToBodyPoint(state, ring_.findStationAtGroundPoint(state, point), -on_shaft,
+                                bodyForces);
+  }
+
+  Real calcWorkingPotentialEnergy(const State& state) const override {
+    const auto& p = properties_;
+    Real energy = 0;
+    const double delta = evaluate(state).report.penetration_m;
+    if (delta > 0) {
+      const double exponent =
+          p.normal_law == NormalForceLaw::LinearSpringDamper ? 1.0 : p.hertz_exponent;
+      energy += p.contact_stiffness * std::pow(delta, exponent + 1) / (exponent + 1);
+    }
+    if (p.friction_law == FrictionLaw::ElasticStickSlip)
+      energy += 0.5 * p.stick_stiffness_N_m * square(anchorDeflection(state));
+    return energy;
+  }
+
+ private:
+  MobilizedBody shaft_;
+  Vec3 shaft_centre_;
+  MobilizedBody ring_;
+  Vec3 ring_centre_;
+  RingContact::Properties properties_;
+  mutable ZIndex z_index_;
+};
+
+
+}  // namespace
+
+RingContact::RingContact(GeneralForceSubsystem& forces, const MobilizedBody& shaft,
+                         const Vec3& shaft_centre_in_shaft, const MobilizedBody& ring,
+                         const Vec3& ring_centre_in_ring, const Properties& properties)
+    : FailableForce(forces, new RingContactImplementation(forces, shaft, shaft_centre_in_shaft,
+                                                          ring, ring_centre_in_ring, properties)) {}
+
+RingContact::Report RingContact::calcReport(const State& state) const {
+  const auto& impl = static_cast<const RingContactImplementation&>(getImplementation());
+  RingContact::Report report = impl.evaluate(state).report;
+  if (impl.isFailed(state)) report.normal_force_N = report.friction_force_N = 0;
+  return report;
+}
+
+double RingContact::getAnchorDeflection(const State& state) const {
+  return static_cast<const RingContactImplementation&>(getImplementation()).anchorDeflection(state);
+}
+
+double RingContact::getSlidingState(const State& state) const {
+  return static_cast<const RingContactImplementation&>(getImplementation()).slidingState(state);
+}
+
+}  // namespace rotordrop

@@ -1,0 +1,88 @@
+#include "rotordrop/simbody/ShaftCoupling.h"
+
+#include <stdexcept>
+
+#include "PlanarKinematics.h"
+
+namespace rotordrop {
+
+using namespace SimTK;
+
+namespace {
+
+class ShaftCouplingImplementation : public FailableForceImplementation {
+ public:
+  ShaftCouplingImplementation(const GeneralForceSubsystem& forces,
+                              std::vector<MobilizedBody> stations,
+                              const ShaftCoupling::Properties& properties)
+      : FailableForceImplementation(forces),
+        stations_(std::move(stations)),
+        properties_(properties) {}
+
+ protected:
+  void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
+    const double ks = properties_.bending_stiffness_N_m;
+    const double cs = properties_.bending_damping_N_s_m;
+    for (std::size_t i = 0; i + 2 < stations_.size(); ++i) {
+      const Vec2 curvature = position(state, i) - 2 * position(state, i + 1) + position(state, i + 2);
+      const Vec2 curvature_rate = velocity(state, i) - 2 * velocity(state, i + 1) + velocity(state, i + 2);
+      const Vec2 bending = ks * curvature + cs * curvature_rate;
+      applyAtOrigin(state, i, -bending, bodyForces);
+      applyAtOrigin(state, i + 1, 2 * bending, bodyForces);
+      applyAtOrigin(state, i + 2, -bending, bodyForces);
+    }
+    for (std::size_t i = 0; i + 1 < stations_.size(); ++i) {
+      const double torque =
+          -properties_.torsional_stiffness_N_m_rad * twist(state, i) -
+          properties_.torsional_damping_N_m_s_rad *
+              (detail::spinRate(state, stations_[i]) - detail::spinRate(state, stations_[i + 1]));
+      stations_[i].applyBodyTorque(state, Vec3(0, 0, torque), bodyForces);
+      stations_[i + 1].applyBodyTorque(state, Vec3(0, 0, -torque), bodyForces);
+    }
+  }
+
+  Real calcWorkingPotentialEnergy(const State& state) const override {
+    Real energy = 0;
+    for (std::size_t i = 0; i + 2 < stations_.size(); ++i) {
+      const Vec2 curvature = position(state, i) - 2 * position(state, i + 1) + position(state, i + 2);
+      energy += 0.5 * properties_.bending_stiffness_N_m * curvature.normSqr();
+    }
+    for (std::size_t i = 0; i + 1 < stations_.size(); ++i)
+      energy += 0.5 * properties_.torsional_stiffness_N_m_rad * square(twist(state, i));
+    return energy;
+  }
+
+ private:
+  Vec2 position(const State& state, std::size_t i) const {
+    return detail::lateral(stations_[i].getBodyOriginLocation(state));
+  }
+  Vec2 velocity(const State& state, std::size_t i) const {
+    return detail::lateral(stations_[i].getBodyOriginVelocity(state));
+  }
+  void applyAtOrigin(const State& state, std::size_t i, const Vec2& force,
+                     Vector_<SpatialVec>& bodyForces) const {
+    stations_[i].applyForceToBodyPoint(state, Vec3(0), detail::spatial(force), bodyForces);
+  }
+  // Rotation of station i relative to station i+1 about z, in (-pi, pi].
+  double twist(const State& state, std::size_t i) const {
+    const Rotation relative = ~stations_[i + 1].getBodyRotation(state) *
+                              stations_[i].getBodyRotation(state);
+    const Mat33& m = relative.asMat33();
+    return std::atan2(m(1, 0), m(0, 0));
+  }
+
+  std::vector<MobilizedBody> stations_;
+  ShaftCoupling::Properties properties_;
+};
+
+}  // namespace
+
+ShaftCoupling::ShaftCoupling(GeneralForceSubsystem& forces,
+                             const std::vector<MobilizedBody>& stations,
+                             const Properties& properties)
+    : FailableForce(forces, new ShaftCouplingImplementation(forces, stations, properties)) {
+  if (stations.size() < 2)
+    throw std::invalid_argument("ShaftCoupling needs at least two stations");
+}
+
+}  // namespace rotordrop

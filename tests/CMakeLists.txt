@@ -1,0 +1,28 @@
+# One GoogleTest executable per layer; each globs its own folder.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(ROTORDROP_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
+
+function(rotordrop_test_suite name folder)
+  file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT suite_sources)
+    return()
+  endif()
+  add_executable(${name} ${suite_sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ROTORDROP_MODELS_DIR="${ROTORDROP_MODELS_DIR}"
+    ROTORDROP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ROTORDROP_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ROTORDROP_APP="$<TARGET_FILE:rotordrop_app>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+rotordrop_test_suite(test_model model rotordrop_model)
+rotordrop_test_suite(test_simbody simbody rotordrop)
+rotordrop_test_suite(test_direct direct rotordrop_direct rotordrop)
+rotordrop_test_suite(test_analysis analysis rotordrop_analysis rotordrop)
+
+add_subdirectory(install)
