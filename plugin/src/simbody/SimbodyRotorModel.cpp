@@ -47,7 +47,6 @@ SimbodyRotorModel::SimbodyRotorModel(const ModelDescription& model)
   addBodies();
   addElements();
   addEvents();
-  system_.realizeTopology();
 }
 
 void SimbodyRotorModel::addBodies() {
@@ -155,7 +154,7 @@ const FailableForce& SimbodyRotorModel::element(const std::string& name) const {
 }
 
 State SimbodyRotorModel::makeInitialState() {
-  State state = system_.getDefaultState();
+  State state = system_.realizeTopology();
   for (std::size_t i = 0; i < stations_.size(); ++i)
     stations_[i].setU(state, Vec3(model_.stations[i].initial_spin_rad_s, 0, 0));
   for (std::size_t i = 0; i < races_.size(); ++i)

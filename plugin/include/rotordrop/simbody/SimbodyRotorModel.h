@@ -30,10 +30,12 @@ class SimbodyRotorModel {
   SimTK::MultibodySystem& system() { return system_; }
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  /// For adding further forces of one's own before makeInitialState().
+  SimTK::GeneralForceSubsystem& forces() { return forces_; }
   const ModelDescription& description() const { return model_; }
 
-  /// State at t = 0: all coordinates zero, stations at their initial spin,
-  /// elements working, friction anchors relaxed.
+  /// State at t = 0 (realizing the topology first): all coordinates zero,
+  /// stations at their initial spin, elements working, friction anchors relaxed.
   SimTK::State makeInitialState();
 
   const std::vector<SimTK::MobilizedBody::Planar>& stations() const { return stations_; }
