@@ -1,0 +1,69 @@
+// The right-hand side and the integrator steps must not allocate. Eigen
+// allocates through malloc, not operator new, so this executable interposes
+// malloc itself (glibc exports the real one as __libc_malloc) and counts the
+// calls made while the code under test runs.
+
+#include <atomic>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "TestModels.h"
+#include "rotordrop/direct/DirectFormulation.h"
+#include "rotordrop/direct/DormandPrince54.h"
+#include "rotordrop/direct/RungeKutta4.h"
+
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
+extern "C" void* __libc_realloc(void* pointer, std::size_t size);
+
+namespace {
+std::atomic<long long> g_allocations{0};
+}  // namespace
+
+extern "C" void* malloc(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(std::size_t count, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+extern "C" void* realloc(void* pointer, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(pointer, size);
+}
+
+namespace rotordrop {
+namespace {
+
+TEST(DirectAllocation, RightHandSideAndStepsDoNotAllocate) {
+  ModelDescription m = testing::allElementsRig();
+  direct::DirectFormulation f(m);
+  Eigen::VectorXd y = f.initialState(), dydt(f.stateSize());
+  // A state in contact everywhere, sliding, with bristles deflected, so that
+  // every branch of every law runs.
+  for (int k = 0; k < f.bodyCount(); ++k) y[f.positionOffset(k)] = 1e-4 * (k < 3 ? 1.2 + 0.5 * (k == 1) : 0.1);
+  for (Eigen::Index i = 6 * f.bodyCount(); i < f.stateSize(); i += 2) y[i] = 1e-6;
+  for (const char* name : {"amb1"}) f.failElement(name);
+  auto rhs = [&f](double t, const Eigen::VectorXd& state, Eigen::VectorXd& rate) { f.derivatives(t, state, rate); };
+
+  direct::RungeKutta4 rk4(f.stateSize(), 1e-6);
+  direct::DormandPrince54 dp(1e-8 * f.stateScales(), 1e-8, 1e-7, 1e-4);
+  double t_rk = 0, t_dp = 0;
+  Eigen::VectorXd y_rk = y, y_dp = y;
+  const long long before = g_allocations.load();
+  for (int i = 0; i < 100; ++i) f.derivatives(0, y, dydt);
+  rk4.advanceTo(rhs, t_rk, y_rk, 1e-5);
+  dp.advanceTo(rhs, t_dp, y_dp, 1e-5);
+  const long long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_GT(std::abs(f.evaluateContact(0, y).normal_force_N), 0);  // the contact branch did run
+  EXPECT_NE(dydt.norm(), 0);
+  // And the counter works at all (so the zero above means something).
+  { Eigen::VectorXd probe(1000); probe.setZero(); }
+  EXPECT_GT(g_allocations.load(), after);
+}
+
+}  // namespace
+}  // namespace rotordrop

@@ -1,0 +1,119 @@
+#pragma once
+// Hand-built ModelDescriptions for the direct formulation's unit tests, so
+// that they do not depend on the XML reader.
+
+#include "rotordrop/model/ModelDescription.h"
+
+namespace rotordrop::testing {
+
+inline StationDescription station(const std::string& name, double mass_kg, double inertia_kg_m2,
+                                  double shaft_radius_m = 0.03, double spin_rad_s = 0,
+                                  double eccentricity_m = 0) {
+  StationDescription s;
+  s.name = name;
+  s.mass_kg = mass_kg;
+  s.polar_inertia_kg_m2 = inertia_kg_m2;
+  s.shaft_radius_m = shaft_radius_m;
+  s.initial_spin_rad_s = spin_rad_s;
+  s.unbalance_eccentricity_m = eccentricity_m;
+  return s;
+}
+
+inline RaceDescription race(const std::string& name, double mass_kg, double inertia_kg_m2) {
+  RaceDescription r;
+  r.name = name;
+  r.mass_kg = mass_kg;
+  r.polar_inertia_kg_m2 = inertia_kg_m2;
+  return r;
+}
+
+inline MagneticBearingDescription magnet(const std::string& name, const std::string& station,
+                                         double k, double c) {
+  MagneticBearingDescription m;
+  m.name = name;
+  m.station = station;
+  m.stiffness_N_m = k;
+  m.damping_N_s_m = c;
+  return m;
+}
+
+inline RaceSupportDescription support(const std::string& name, const std::string& race, double k,
+                                      double c) {
+  RaceSupportDescription s;
+  s.name = name;
+  s.race = race;
+  s.stiffness_N_m = k;
+  s.damping_N_s_m = c;
+  return s;
+}
+
+inline RingContactDescription contact(const std::string& name, const std::string& station,
+                                      const std::string& race, double clearance_m, double kc,
+                                      double cc, FrictionLaw friction) {
+  RingContactDescription c;
+  c.name = name;
+  c.station = station;
+  c.race = race;
+  c.radial_clearance_m = clearance_m;
+  c.contact_stiffness = kc;
+  c.contact_damping_N_s_m = cc;
+  c.friction_law = friction;
+  c.static_friction = 0.5;
+  c.kinetic_friction = 0.2;
+  return c;
+}
+
+inline SimulationSettings settings(IntegratorKind kind, double end_s, double output_s,
+                                   double accuracy = 1e-8, double step_s = 1e-5) {
+  SimulationSettings s;
+  s.integrator = kind;
+  s.end_time_s = end_s;
+  s.output_interval_s = output_s;
+  s.accuracy = accuracy;
+  s.fixed_step_s = step_s;
+  return s;
+}
+
+/// A rig with every element kind the formulation knows: three stations on a
+/// shaft coupling, AMBs at the ends, a fluid film in the middle, two races on
+/// supports with drag, stick-slip contacts at the ends and a Stribeck contact
+/// with the (fixed) journal bore. Numbers are of the paper's order.
+inline ModelDescription allElementsRig() {
+  ModelDescription m;
+  m.title = "all elements";
+  m.stations = {station("M1", 14.9, 0.083, 0.03, 2300), station("M2", 14.9, 0.149, 0.0635, 2300, 5.73e-7),
+                station("M3", 14.9, 0.083, 0.03, 2300)};
+  m.races = {race("R4", 2, 0.01), race("R5", 2, 0.01)};
+  FluidFilmBearingDescription film;
+  film.name = "jb";
+  film.station = "M2";
+  film.kxx_N_m = 2.17e9; film.kxy_N_m = 2.31e6; film.kyx_N_m = 13.86e6; film.kyy_N_m = 2.17e9;
+  film.cxx_N_s_m = 803e3; film.cxy_N_s_m = 2276; film.cyx_N_s_m = -210; film.cyy_N_s_m = 803e3;
+  m.fluid_film_bearings = {film};
+  m.magnetic_bearings = {magnet("amb1", "M1", 1.75e7, 1000), magnet("amb3", "M3", 1.75e7, 1000)};
+  ShaftCouplingDescription shaft;
+  shaft.name = "shaft";
+  shaft.stations = {"M1", "M2", "M3"};
+  shaft.bending_stiffness_N_m = 114e6;
+  shaft.bending_damping_N_s_m = 1646.9;
+  shaft.torsional_stiffness_N_m_rad = 1e6;
+  shaft.torsional_damping_N_m_s_rad = 15.56;
+  m.shaft_couplings = {shaft};
+  auto s4 = support("sup4", "R4", 1e7, 200), s5 = support("sup5", "R5", 1e7, 200);
+  s4.torsional_damping_N_m_s_rad = s5.torsional_damping_N_m_s_rad = 1e-4;
+  s4.drag_coefficient = s5.drag_coefficient = 0.0015;
+  m.race_supports = {s4, s5};
+  auto c2 = contact("c2", "M2", "", 2e-4, 5e8, 200, FrictionLaw::Stribeck);
+  c2.normal_law = NormalForceLaw::HertzViscous;
+  c2.hertz_exponent = 1.5;
+  m.ring_contacts = {contact("c1", "M1", "R4", 1e-4, 5e8, 200, FrictionLaw::ElasticStickSlip), c2,
+                     contact("c3", "M3", "R5", 1e-4, 5e8, 200, FrictionLaw::ElasticStickSlip)};
+  FailureEvent drop;
+  drop.time_s = 0.1;
+  drop.elements = {"amb1", "amb3", "jb"};
+  m.failures = {drop};
+  m.simulation = settings(IntegratorKind::RungeKutta4Fixed, 0.3, 1e-4);
+  return m;
+}
+
+}  // namespace rotordrop::testing
