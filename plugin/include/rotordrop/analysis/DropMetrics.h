@@ -1,0 +1,135 @@
+#pragma once
+// The numbers a rotordynamicist judges a drop by, computed from any
+// trajectory (Simbody or direct engine) and the model it was made from:
+// per contact (auxiliary bearing or fixed ring) how soon, how often and how
+// hard the shaft hits and how it moves; per station how far its orbit goes
+// relative to the clearance; how much spin the rotor loses. Definitions are
+// in docs/metrics.md. Downstream only: reads model + trajectory, never writes.
+
+#include <string>
+#include <vector>
+
+#include "rotordrop/analysis/WhirlClassifier.h"
+#include "rotordrop/model/ModelDescription.h"
+#include "rotordrop/trajectory/Trajectory.h"
+
+namespace rotordrop {
+
+/// A time interval [start_s, end_s) over which per-window metrics are taken
+/// (half-open, so a sample on a shared boundary counts once; the window that
+/// reaches the end of the run includes its last sample).
+struct TimeWindow {
+  std::string label;  // e.g. "before drop"
+  double start_s = 0;
+  double end_s = 0;
+};
+
+/// The default windows: [0, first failure] "before drop", [failure,
+/// failure + 0.1 s] "drop", [failure + 0.1 s, end] "after drop" (empty windows
+/// are left out). Without failures, one window [0, end] "whole run".
+std::vector<TimeWindow> defaultTimeWindows(const ModelDescription& model,
+                                           double end_time_s);
+
+/// Settings of the metrics; the contact threshold lives in the whirl thresholds
+/// so that impact counting and classification agree on what "in contact" is.
+struct MetricsSettings {
+  WhirlThresholds whirl;
+  /// Race spin-up time: from first contact until the race first reaches this
+  /// fraction of its peak spin.
+  double spin_up_fraction = 0.9;
+};
+
+/// One contact over one window.
+struct ContactWindowMetrics {
+  TimeWindow window;
+  int sample_count = 0;
+  double contact_fraction = 0;      // fraction of samples in contact
+  int impact_count = 0;             // contact episodes that start in the window
+  double peak_normal_force_N = 0;
+  double mean_normal_force_N = 0;   // time average over the whole window
+  double peak_penetration_m = 0;    // max penetration (< 0: smallest gap)
+  WhirlAnalysis whirl;              // orbit direction, frequency, class
+};
+
+/// One ring contact over the whole run.
+struct ContactMetrics {
+  std::string name, station, race;  // race empty: ring fixed in the housing
+  double radial_clearance_m = 0;
+  double shaft_radius_m = 0;
+  bool touched = false;
+  double first_contact_time_s = 0;  // NaN if never touched
+  /// Separate contact episodes: rising edges of "normal force > threshold".
+  int impact_count = 0;
+  double peak_normal_force_N = 0;
+  double peak_normal_force_time_s = 0;  // NaN if never touched
+  double mean_normal_force_in_contact_N = 0;  // mean over contact samples
+  double peak_penetration_m = 0;  // max penetration (< 0: smallest gap)
+  double contact_fraction = 0;    // fraction of all samples in contact
+  /// Integral of -F_t * v_slip dt (trapezoid): the work friction took from the
+  /// relative sliding (plus the tiny elastic energy left in the anchor).
+  double friction_energy_J = 0;
+  // Race spin-up (NaN for a fixed ring):
+  double race_peak_spin_rad_s = 0;
+  double race_final_spin_rad_s = 0;
+  double race_spin_up_time_s = 0;  // first contact -> spin_up_fraction of peak
+  /// Race surface speed over shaft surface speed at the end of the run:
+  /// omega_race (R + c) / (omega_shaft R); 1 = rolling without slip.
+  double final_surface_speed_ratio = 0;
+  std::vector<ContactWindowMetrics> windows;
+};
+
+/// A station's orbit extent in one window.
+struct StationWindowMetrics {
+  TimeWindow window;
+  double max_radius_m = 0;           // |r| from the housing centre line
+  double max_radius_over_clearance = 0;  // NaN without a contact
+  double max_relative_radius_over_clearance = 0;  // |r - r_ring| / c
+};
+
+/// One rotor station.
+struct StationMetrics {
+  std::string name;
+  /// The contact whose clearance the orbit is compared with (the one with the
+  /// smallest clearance at this station); empty if the station has none.
+  std::string contact;
+  double radial_clearance_m = 0;  // NaN without a contact
+  double max_radius_m = 0;
+  double max_radius_over_clearance = 0;  // > 1: race or ring deflected
+  double max_relative_radius_over_clearance = 0;  // > 1: penetration
+  double initial_spin_rad_s = 0, final_spin_rad_s = 0;
+  std::vector<StationWindowMetrics> windows;
+};
+
+/// The rotor's spin as a whole: the inertia-weighted mean of station spins
+/// sum(J_i w_i) / sum(J_i), which the torsional coupling keeps close to each.
+struct RotorSpeedMetrics {
+  double initial_spin_rad_s = 0;
+  double spin_at_drop_rad_s = 0;  // at the first failure (initial if none)
+  double final_spin_rad_s = 0;
+  double speed_loss_rad_s = 0;    // drop -> end
+  double speed_loss_fraction = 0; // of the spin at the drop
+};
+
+/// Everything computeDropMetrics measured.
+struct DropMetrics {
+  std::vector<TimeWindow> windows;
+  double drop_time_s = 0;  // first failure time, NaN if nothing fails
+  std::vector<ContactMetrics> contacts;  // model order
+  std::vector<StationMetrics> stations;  // model order
+  RotorSpeedMetrics rotor;
+  MetricsSettings settings;
+};
+
+/// Computes the metrics. windows empty: defaultTimeWindows. The trajectory's
+/// station, race and contact lists must match the model's (by name, in model
+/// order) — throws std::invalid_argument naming the first mismatch otherwise.
+DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& trajectory,
+                               const std::vector<TimeWindow>& windows = {},
+                               const MetricsSettings& settings = {});
+
+/// Counts contact episodes in a force history: the number of times
+/// force > threshold becomes true (a history that starts in contact counts
+/// its first episode too).
+int countContactEpisodes(const std::vector<double>& normal_force_N, double threshold_N);
+
+}  // namespace rotordrop
