@@ -1,0 +1,8 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Paper Fig. 11: journal bearing lost, stiffer auxiliary bearings, Cb 1000. -->
+<rotordrop format="1" title="Case E: journal bearing lost, Kb 5e7 N/m, Cb 1000 N*s/m">
+  <include file="../paper_rig.xml"/>
+  <set path="aux1.stiffness" value="5e7"/>
+  <set path="aux3.stiffness" value="5e7"/>
+  <failure time="0.1" elements="jb"/>
+</rotordrop>

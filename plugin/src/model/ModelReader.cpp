@@ -1,0 +1,836 @@
+// Reading the strict XML model format (docs/model-format.md) into a validated
+// ModelDescription. Three passes, so that no partial model ever escapes:
+//   1. load: parse XML, expand <include>s, check every element and attribute
+//      name against the schema (ModelSchema.cpp), collect <set>s;
+//   2. resolve: check names are unique, apply the file's <set>s and then the
+//      command-line overrides, check required attributes;
+//   3. convert: parse quantities with units, check ranges and references,
+//      fill the ModelDescription.
+// Every attribute value remembers the file and line it came from (the
+// element's, or the <set>'s that replaced it), so messages point there.
+
+#include "rotordrop/model/ModelReader.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/model/Quantity.h"
+
+namespace rotordrop {
+
+namespace {
+std::string locationPrefix(const std::string& file, int line) {
+  // Command-line overrides have no line: "command line: ...".
+  return line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
+}
+}  // namespace
+
+ModelError::ModelError(std::string file, int line, const std::string& message)
+    : std::runtime_error(locationPrefix(file, line) + message),
+      file_(std::move(file)),
+      line_(line),
+      message_(message) {}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kCommandLine = "command line";
+
+std::string trim(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string> splitWhitespace(const std::string& text) {
+  std::istringstream stream(text);
+  std::vector<std::string> words;
+  for (std::string word; stream >> word;) words.push_back(word);
+  return words;
+}
+
+std::string joined(const std::vector<std::string>& words, const std::string& separator = ", ") {
+  std::string text;
+  for (const auto& word : words) {
+    if (!text.empty()) text += separator;
+    text += word;
+  }
+  return text;
+}
+
+std::string attributeNames(const ElementSchema& schema) {
+  std::vector<std::string> names;
+  for (const auto& attribute : schema.attributes) names.push_back(attribute.name);
+  return joined(names);
+}
+
+/// What a kind of value is, for "missing required attribute" messages.
+std::string kindPhrase(const AttributeSchema& attribute) {
+  if (isNumericKind(attribute.kind)) {
+    const auto& dimension = quantityDimension(attribute.kind);
+    return dimension.si_unit.empty() ? dimension.phrase
+                                     : dimension.phrase + " in " + dimension.si_unit;
+  }
+  switch (attribute.kind) {
+    case QuantityKind::Name: return "a name";
+    case QuantityKind::NameList: return "a list of names";
+    case QuantityKind::Reference: return "the name of an element";
+    case QuantityKind::Choice: return "one of " + joined(attribute.choices);
+    case QuantityKind::FormatVersion: return "the format version 1";
+    default: return "a text";
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Pass 1: the flat list of elements.
+
+struct RawValue {
+  std::string text;
+  std::string file;
+  int line = 0;
+};
+
+struct RawElement {
+  const ElementSchema* schema = nullptr;
+  std::string file;
+  int line = 0;
+  std::vector<std::pair<std::string, RawValue>> attributes;  // in file order
+
+  const RawValue* find(const std::string& name) const {
+    for (const auto& [attribute_name, value] : attributes)
+      if (attribute_name == name) return &value;
+    return nullptr;
+  }
+  void assign(const std::string& name, RawValue value) {
+    for (auto& [attribute_name, existing] : attributes)
+      if (attribute_name == name) {
+        existing = std::move(value);
+        return;
+      }
+    attributes.emplace_back(name, std::move(value));
+  }
+  std::string name() const {
+    const RawValue* value = find("name");
+    return value ? value->text : std::string();
+  }
+  /// "<station name="M1">" or "<simulation>", to say which element is wrong.
+  std::string label() const {
+    if (schema->named && find("name")) return "<" + schema->name + " name=\"" + name() + "\">";
+    return "<" + schema->name + ">";
+  }
+};
+
+struct PendingSet {
+  std::string path;
+  std::string value;
+  std::string file;
+  int line = 0;  // 0 for command-line overrides
+};
+
+struct FlatModel {
+  std::string title;
+  bool title_given = false;
+  std::vector<RawElement> elements;
+  std::vector<PendingSet> sets;
+};
+
+class Loader {
+ public:
+  explicit Loader(FlatModel& model) : model_(model) {}
+
+  void loadFile(const std::string& display_path, const std::string& include_file, int include_line) {
+    std::error_code ignored;
+    const std::string key = fs::weakly_canonical(fs::path(display_path), ignored).string();
+    checkCycle(key, display_path, include_file, include_line);
+    std::ifstream stream(display_path, std::ios::binary);
+    if (!stream) {
+      if (include_file.empty())
+        throw ModelError(display_path, 0, "cannot open the model file; expected a readable XML file");
+      throw ModelError(include_file, include_line,
+                       "<include> file '" + display_path +
+                           "' cannot be opened; expected a readable XML file (path relative to the "
+                           "including file)");
+    }
+    std::ostringstream text;
+    text << stream.rdbuf();
+    loadText(text.str(), display_path, fs::path(display_path).parent_path(), key);
+  }
+
+  void loadText(const std::string& xml, const std::string& display_path, const fs::path& base_dir,
+                const std::string& key) {
+    include_stack_.emplace_back(key, display_path);
+    tinyxml2::XMLDocument document;
+    if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+      throw ModelError(display_path, document.ErrorLineNum(),
+                       std::string("the XML is not well-formed (") + document.ErrorName() +
+                           "); expected a well-formed XML document");
+    const tinyxml2::XMLElement* root = document.RootElement();
+    if (!root)
+      throw ModelError(display_path, 1, "the document has no element; expected <rotordrop format=\"1\">");
+    for (const tinyxml2::XMLNode* node = root->NextSibling(); node; node = node->NextSibling())
+      if (const auto* extra = node->ToElement())
+        throw ModelError(display_path, extra->GetLineNum(),
+                         std::string("second top-level element <") + extra->Name() +
+                             ">; expected everything inside the one <rotordrop> root");
+    if (std::string(root->Name()) != "rotordrop")
+      throw ModelError(display_path, root->GetLineNum(),
+                       std::string("root element is <") + root->Name() +
+                           ">; expected <rotordrop format=\"1\">");
+
+    const RawElement root_element = readAttributes(*root, display_path, *findElementSchema("rotordrop"));
+    checkRequired(root_element);
+    const RawValue* format = root_element.find("format");
+    if (trim(format->text) != std::to_string(kModelFormatVersion))
+      throw ModelError(format->file, format->line,
+                       "<rotordrop> attribute 'format' is '" + format->text +
+                           "'; expected format=\"1\", the only version this reader understands");
+    // The outermost file is read first, so its title wins over its bases'.
+    if (const RawValue* title = root_element.find("title"); title && !model_.title_given) {
+      model_.title = title->text;
+      model_.title_given = true;
+    }
+
+    for (const tinyxml2::XMLNode* node = root->FirstChild(); node; node = node->NextSibling()) {
+      rejectText(*node, display_path, "<rotordrop>");
+      const tinyxml2::XMLElement* child = node->ToElement();
+      if (!child) continue;  // comments
+      readChild(*child, display_path, base_dir);
+    }
+    include_stack_.pop_back();
+  }
+
+ private:
+  void checkCycle(const std::string& key, const std::string& display_path,
+                  const std::string& include_file, int include_line) {
+    for (std::size_t i = 0; i < include_stack_.size(); ++i)
+      if (include_stack_[i].first == key) {
+        std::string chain;
+        for (std::size_t j = i; j < include_stack_.size(); ++j)
+          chain += include_stack_[j].second + " -> ";
+        chain += display_path;
+        throw ModelError(include_file, include_line,
+                         "<include> file '" + display_path + "' forms an include cycle (" + chain +
+                             "); expected a base file that does not include its includer");
+      }
+  }
+
+  static void rejectText(const tinyxml2::XMLNode& node, const std::string& file,
+                         const std::string& parent) {
+    if (const auto* text = node.ToText()) {
+      const std::string content = trim(text->Value() ? text->Value() : "");
+      if (!content.empty())
+        throw ModelError(file, text->GetLineNum(),
+                         "unexpected text '" + content.substr(0, 40) + "' inside " + parent +
+                             "; expected only elements, with all values in attributes");
+    }
+  }
+
+  static RawElement readAttributes(const tinyxml2::XMLElement& element, const std::string& file,
+                                   const ElementSchema& schema) {
+    RawElement raw;
+    raw.schema = &schema;
+    raw.file = file;
+    raw.line = element.GetLineNum();
+    for (const tinyxml2::XMLAttribute* attribute = element.FirstAttribute(); attribute;
+         attribute = attribute->Next()) {
+      const std::string name = attribute->Name();
+      if (!schema.attribute(name))
+        throw ModelError(file, attribute->GetLineNum(),
+                         "<" + schema.name + "> has unknown attribute '" + name +
+                             "'; expected one of: " + attributeNames(schema));
+      raw.attributes.emplace_back(name, RawValue{attribute->Value(), file, attribute->GetLineNum()});
+    }
+    return raw;
+  }
+
+  void readChild(const tinyxml2::XMLElement& child, const std::string& file, const fs::path& base_dir) {
+    const std::string tag = child.Name();
+    const ElementSchema* schema = findElementSchema(tag);
+    if (!schema || tag == "rotordrop") {
+      std::vector<std::string> known;
+      for (const auto& element : modelSchema())
+        if (element.name != "rotordrop") known.push_back("<" + element.name + ">");
+      throw ModelError(file, child.GetLineNum(),
+                       "unknown element <" + tag + ">; expected one of " + joined(known));
+    }
+    for (const tinyxml2::XMLNode* node = child.FirstChild(); node; node = node->NextSibling()) {
+      rejectText(*node, file, "<" + tag + ">");
+      if (const auto* grandchild = node->ToElement())
+        throw ModelError(file, grandchild->GetLineNum(),
+                         "<" + tag + "> contains element <" + grandchild->Name() +
+                             ">; expected model elements directly inside <rotordrop>");
+    }
+    RawElement raw = readAttributes(child, file, *schema);
+    if (tag == "include") {
+      checkRequired(raw);
+      const fs::path included = (base_dir / fs::path(raw.find("file")->text)).lexically_normal();
+      loadFile(included.string(), file, raw.line);
+    } else if (tag == "set") {
+      checkRequired(raw);
+      model_.sets.push_back({raw.find("path")->text, raw.find("value")->text, file, raw.line});
+    } else {
+      model_.elements.push_back(std::move(raw));
+    }
+  }
+
+ public:
+  static void checkRequired(const RawElement& element) {
+    for (const auto& attribute : element.schema->attributes)
+      if (attribute.required && !element.find(attribute.name))
+        throw ModelError(element.file, element.line,
+                         element.label() + " is missing required attribute '" + attribute.name +
+                             "'; expected " + kindPhrase(attribute));
+  }
+
+ private:
+  FlatModel& model_;
+  std::vector<std::pair<std::string, std::string>> include_stack_;  // (key, display path)
+};
+
+// ---------------------------------------------------------------------------
+// Pass 2: names, singletons, sets.
+
+bool isValidName(const std::string& name) {
+  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
+    return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+class Resolver {
+ public:
+  explicit Resolver(FlatModel& model) : model_(model) {}
+
+  void indexElements() {
+    std::map<std::string, const RawElement*> singletons;
+    for (std::size_t i = 0; i < model_.elements.size(); ++i) {
+      const RawElement& element = model_.elements[i];
+      if (element.schema->singleton) {
+        const auto [it, inserted] = singletons.emplace(element.schema->name, &element);
+        if (!inserted)
+          throw ModelError(element.file, element.line,
+                           "second <" + element.schema->name + ">, the first is at " +
+                               it->second->file + ":" + std::to_string(it->second->line) +
+                               "; expected at most one (change values with <set path=\"" +
+                               element.schema->name + ".attribute\" value=\"...\"/>)");
+        singleton_index_[element.schema->name] = i;
+      }
+      if (!element.schema->named) continue;
+      Loader::checkRequired(element);
+      const RawValue& name = *element.find("name");
+      if (!isValidName(name.text))
+        throw ModelError(name.file, name.line,
+                         "<" + element.schema->name + "> attribute 'name' is '" + name.text +
+                             "'; expected a name of letters, digits, '_' and '-' that starts with "
+                             "a letter or '_'");
+      if (findElementSchema(name.text) && findElementSchema(name.text)->singleton)
+        throw ModelError(name.file, name.line,
+                         "<" + element.schema->name + "> attribute 'name' is '" + name.text +
+                             "', which is reserved for the <" + name.text +
+                             "> element in set paths; expected another name");
+      const auto [it, inserted] = named_index_.emplace(name.text, i);
+      if (!inserted) {
+        const RawElement& first = model_.elements[it->second];
+        throw ModelError(name.file, name.line,
+                         "duplicate name '" + name.text + "': already used by <" +
+                             first.schema->name + "> at " + first.file + ":" +
+                             std::to_string(first.line) +
+                             "; expected names unique across all elements (to change an element "
+                             "of a base file, use <set>)");
+      }
+    }
+  }
+
+  void applySet(const PendingSet& set) {
+    const bool from_command_line = set.line == 0;
+    const std::string what = from_command_line ? "--set '" + set.path + "=" + set.value + "'"
+                                               : "<set> path '" + set.path + "'";
+    const std::string path = trim(set.path);
+    const auto dot = path.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == path.size())
+      throw ModelError(set.file, set.line,
+                       what + " is not of the form element.attribute; expected e.g. "
+                              "aux1.stiffness or simulation.end_time");
+    const std::string element_name = path.substr(0, dot);
+    const std::string attribute_name = path.substr(dot + 1);
+
+    RawElement* target = nullptr;
+    if (const auto it = named_index_.find(element_name); it != named_index_.end()) {
+      target = &model_.elements[it->second];
+    } else if (const ElementSchema* schema = findElementSchema(element_name);
+               schema && schema->singleton && schema->name != "rotordrop") {
+      const auto singleton = singleton_index_.find(element_name);
+      if (singleton == singleton_index_.end()) {
+        // Setting a value of an absent singleton creates it with its defaults.
+        RawElement created;
+        created.schema = schema;
+        created.file = set.file;
+        created.line = set.line;
+        model_.elements.push_back(created);
+        singleton_index_[element_name] = model_.elements.size() - 1;
+        target = &model_.elements.back();
+      } else {
+        target = &model_.elements[singleton->second];
+      }
+    } else {
+      std::vector<std::string> names;
+      for (const auto& [name, index] : named_index_) names.push_back(name);
+      throw ModelError(set.file, set.line,
+                       what + " names no element '" + element_name +
+                           "'; expected gravity, simulation or one of the element names: " +
+                           joined(names));
+    }
+    if (!target->schema->attribute(attribute_name))
+      throw ModelError(set.file, set.line,
+                       what + ": " + target->label() + " has no attribute '" + attribute_name +
+                           "'; expected one of: " + attributeNames(*target->schema));
+    if (attribute_name == "name")
+      throw ModelError(set.file, set.line,
+                       what + " would rename an element; expected a value attribute (references "
+                              "to the name would break)");
+    target->assign(attribute_name, RawValue{set.value, set.file, set.line});
+  }
+
+  void checkAllRequired() const {
+    for (const auto& element : model_.elements) Loader::checkRequired(element);
+  }
+
+ private:
+  FlatModel& model_;
+  std::map<std::string, std::size_t> named_index_;
+  std::map<std::string, std::size_t> singleton_index_;
+};
+
+// ---------------------------------------------------------------------------
+// Pass 3: values.
+
+enum class Bound { AnySign, NonNegative, Positive };
+
+/// Reads the attributes of one element with its schema's defaults.
+class ElementValues {
+ public:
+  explicit ElementValues(const RawElement& element) : element_(element) {}
+
+  bool has(const std::string& name) const { return element_.find(name) != nullptr; }
+
+  /// An error located at the attribute's value (or at the element if absent).
+  ModelError error(const std::string& attribute, const std::string& message) const {
+    const RawValue* value = element_.find(attribute);
+    return value ? ModelError(value->file, value->line, element_.label() + " " + message)
+                 : ModelError(element_.file, element_.line, element_.label() + " " + message);
+  }
+
+  Quantity quantity(const std::string& name) const {
+    const AttributeSchema& schema = attributeSchema(name);
+    const RawValue* value = element_.find(name);
+    const std::string text = value ? value->text : schema.default_value;
+    if (!value && text.empty())
+      throw std::logic_error("rotordrop reader: attribute '" + name + "' has no default");
+    try {
+      return parseQuantity(text, schema.kind);
+    } catch (const QuantityError& problem) {
+      throw error(name, "attribute '" + name + "' " + problem.what());
+    }
+  }
+
+  /// A number, checked against a bound; phrase names the quantity in the
+  /// message ("a radial clearance"); empty uses the dimension's phrase.
+  double number(const std::string& name, Bound bound = Bound::AnySign,
+                const std::string& phrase = "") const {
+    const Quantity value = quantity(name);
+    const bool ok = bound == Bound::AnySign || (bound == Bound::NonNegative && value.value_si >= 0) ||
+                    (bound == Bound::Positive && value.value_si > 0);
+    if (!ok) {
+      const std::string what =
+          phrase.empty() ? quantityDimension(attributeSchema(name).kind).phrase : phrase;
+      throw error(name, "attribute '" + name + "' is " + value.as_written + "; expected " + what +
+                            (bound == Bound::Positive ? " > 0" : " >= 0"));
+    }
+    return value.value_si;
+  }
+
+  std::string text(const std::string& name) const {
+    const RawValue* value = element_.find(name);
+    return value ? value->text : attributeSchema(name).default_value;
+  }
+
+  std::string choice(const std::string& name) const {
+    const AttributeSchema& schema = attributeSchema(name);
+    const std::string word = trim(text(name));
+    if (std::find(schema.choices.begin(), schema.choices.end(), word) == schema.choices.end())
+      throw error(name, "attribute '" + name + "' is '" + word + "'; expected one of " +
+                            joined(schema.choices));
+    return word;
+  }
+
+  std::vector<std::string> names(const std::string& name) const {
+    const std::vector<std::string> words = splitWhitespace(text(name));
+    if (words.empty())
+      throw error(name, "attribute '" + name + "' is empty; expected a whitespace-separated list "
+                                               "of element names");
+    return words;
+  }
+
+  int line() const { return element_.line; }
+  const RawElement& raw() const { return element_; }
+
+ private:
+  const AttributeSchema& attributeSchema(const std::string& name) const {
+    const AttributeSchema* schema = element_.schema->attribute(name);
+    if (!schema)
+      throw std::logic_error("rotordrop reader: <" + element_.schema->name +
+                             "> has no attribute '" + name + "' in the schema");
+    return *schema;
+  }
+
+  const RawElement& element_;
+};
+
+class Converter {
+ public:
+  explicit Converter(const FlatModel& flat) : flat_(flat) {
+    for (const auto& element : flat_.elements)
+      if (element.schema->named) kind_of_name_[element.name()] = element.schema->name;
+  }
+
+  ModelDescription convert(const std::string& source_file) {
+    ModelDescription model;
+    model.title = flat_.title;
+    model.source_file = source_file;
+    // Bodies first, so references and derived defaults can use them.
+    for (const auto& element : flat_.elements) {
+      const ElementValues values(element);
+      const std::string& tag = element.schema->name;
+      if (tag == "gravity") readGravity(values, model);
+      else if (tag == "station") model.stations.push_back(readStation(values));
+      else if (tag == "race") model.races.push_back(readRace(values));
+      else if (tag == "simulation") model.simulation = readSimulation(values);
+    }
+    for (const auto& element : flat_.elements) {
+      const ElementValues values(element);
+      const std::string& tag = element.schema->name;
+      if (tag == "shaft") model.shaft_couplings.push_back(readShaft(values));
+      else if (tag == "magnetic_bearing") model.magnetic_bearings.push_back(readMagnetic(values));
+      else if (tag == "fluid_film_bearing") model.fluid_film_bearings.push_back(readFluidFilm(values));
+      else if (tag == "ring_contact") model.ring_contacts.push_back(readRingContact(values));
+      else if (tag == "failure") model.failures.push_back(readFailure(values));
+      else if (tag == "perturbation") model.perturbations.push_back(readPerturbation(values));
+    }
+    // Supports last: the drag radius defaults to a ring contact's ring radius.
+    for (const auto& element : flat_.elements)
+      if (element.schema->name == "race_support")
+        model.race_supports.push_back(readRaceSupport(ElementValues(element), model));
+    return model;
+  }
+
+ private:
+  /// Checks that `name` (from attribute `attribute`) names an element with
+  /// one of the tags; noun says what was expected ("station").
+  std::string reference(const ElementValues& values, const std::string& attribute,
+                        const std::vector<std::string>& tags, const std::string& noun,
+                        const std::string& name) const {
+    std::vector<std::string> candidates;
+    for (const auto& [candidate, tag] : kind_of_name_)
+      if (std::find(tags.begin(), tags.end(), tag) != tags.end()) candidates.push_back(candidate);
+    const std::string expected =
+        "expected the name of a " + noun + " (one of: " +
+        (candidates.empty() ? std::string("none defined") : joined(candidates)) + ")";
+    const auto it = kind_of_name_.find(name);
+    if (it == kind_of_name_.end())
+      throw values.error(attribute, "attribute '" + attribute + "' names unknown " + noun + " '" +
+                                        name + "'; " + expected);
+    if (std::find(tags.begin(), tags.end(), it->second) == tags.end())
+      throw values.error(attribute, "attribute '" + attribute + "' names '" + name +
+                                        "', which is a <" + it->second + ">, not a " + noun +
+                                        "; " + expected);
+    return name;
+  }
+
+  std::string reference(const ElementValues& values, const std::string& attribute,
+                        const std::vector<std::string>& tags, const std::string& noun) const {
+    return reference(values, attribute, tags, noun, trim(values.text(attribute)));
+  }
+
+  static void readGravity(const ElementValues& values, ModelDescription& model) {
+    model.gravity_m_s2[0] = values.number("x");
+    model.gravity_m_s2[1] = values.number("y");
+    model.gravity_m_s2[2] = 0.0;  // the rotor axis: motion is planar
+  }
+
+  static StationDescription readStation(const ElementValues& values) {
+    StationDescription station;
+    station.name = values.text("name");
+    // A massless free body would make the mass matrix singular.
+    station.mass_kg = values.number("mass", Bound::Positive);
+    station.polar_inertia_kg_m2 = values.number("polar_inertia", Bound::Positive);
+    station.unbalance_eccentricity_m = values.number("unbalance", Bound::NonNegative, "an unbalance eccentricity");
+    station.shaft_radius_m = values.number("shaft_radius", Bound::Positive, "a shaft radius");
+    station.initial_spin_rad_s = values.number("spin");
+    station.source_line = values.line();
+    return station;
+  }
+
+  static RaceDescription readRace(const ElementValues& values) {
+    RaceDescription race;
+    race.name = values.text("name");
+    race.mass_kg = values.number("mass", Bound::Positive);
+    race.polar_inertia_kg_m2 = values.number("polar_inertia", Bound::Positive);
+    race.initial_spin_rad_s = values.number("spin");
+    race.source_line = values.line();
+    return race;
+  }
+
+  ShaftCouplingDescription readShaft(const ElementValues& values) const {
+    ShaftCouplingDescription shaft;
+    shaft.name = values.text("name");
+    shaft.stations = values.names("stations");
+    for (std::size_t i = 0; i < shaft.stations.size(); ++i) {
+      reference(values, "stations", {"station"}, "station", shaft.stations[i]);
+      for (std::size_t j = 0; j < i; ++j)
+        if (shaft.stations[j] == shaft.stations[i])
+          throw values.error("stations", "attribute 'stations' lists station '" + shaft.stations[i] +
+                                             "' twice; expected each station at most once");
+    }
+    if (shaft.stations.size() < 2)
+      throw values.error("stations", "attribute 'stations' lists only one station; expected at "
+                                     "least two stations to couple");
+    shaft.bending_stiffness_N_m = values.number("bending_stiffness", Bound::NonNegative);
+    shaft.bending_damping_N_s_m = values.number("bending_damping", Bound::NonNegative);
+    shaft.torsional_stiffness_N_m_rad = values.number("torsional_stiffness", Bound::NonNegative);
+    shaft.torsional_damping_N_m_s_rad = values.number("torsional_damping", Bound::NonNegative);
+    shaft.source_line = values.line();
+    return shaft;
+  }
+
+  MagneticBearingDescription readMagnetic(const ElementValues& values) const {
+    MagneticBearingDescription bearing;
+    bearing.name = values.text("name");
+    bearing.station = reference(values, "station", {"station"}, "station");
+    bearing.stiffness_N_m = values.number("stiffness", Bound::NonNegative);
+    bearing.damping_N_s_m = values.number("damping", Bound::NonNegative);
+    bearing.source_line = values.line();
+    return bearing;
+  }
+
+  FluidFilmBearingDescription readFluidFilm(const ElementValues& values) const {
+    FluidFilmBearingDescription bearing;
+    bearing.name = values.text("name");
+    bearing.station = reference(values, "station", {"station"}, "station");
+    // Only the direct terms must be >= 0; the cross-coupled terms of a
+    // journal bearing can have either sign (Table 1 has Cyx = -210 N*s/m).
+    bearing.kxx_N_m = values.number("kxx", Bound::NonNegative, "a direct stiffness");
+    bearing.kyy_N_m = values.number("kyy", Bound::NonNegative, "a direct stiffness");
+    bearing.kxy_N_m = values.number("kxy");
+    bearing.kyx_N_m = values.number("kyx");
+    bearing.cxx_N_s_m = values.number("cxx", Bound::NonNegative, "a direct damping coefficient");
+    bearing.cyy_N_s_m = values.number("cyy", Bound::NonNegative, "a direct damping coefficient");
+    bearing.cxy_N_s_m = values.number("cxy");
+    bearing.cyx_N_s_m = values.number("cyx");
+    bearing.source_line = values.line();
+    return bearing;
+  }
+
+  RingContactDescription readRingContact(const ElementValues& values) const {
+    RingContactDescription contact;
+    contact.name = values.text("name");
+    contact.station = reference(values, "station", {"station"}, "station");
+    if (values.has("race")) contact.race = reference(values, "race", {"race"}, "race");
+    contact.radial_clearance_m = values.number("clearance", Bound::Positive, "a radial clearance");
+    contact.contact_stiffness = values.number("stiffness", Bound::Positive, "a contact stiffness");
+    contact.contact_damping_N_s_m = values.number("damping", Bound::NonNegative);
+    contact.hunt_crossley_damping_s_m =
+        values.number("hunt_crossley_damping", Bound::NonNegative, "a Hunt-Crossley damping");
+
+    const std::string law = values.choice("law");
+    if (law == "linear") contact.normal_law = NormalForceLaw::LinearSpringDamper;
+    else if (law == "hertz") contact.normal_law = NormalForceLaw::HertzViscous;
+    else contact.normal_law = NormalForceLaw::HertzHuntCrossley;
+    if (values.has("exponent")) {
+      const Quantity exponent = values.quantity("exponent");
+      if (law == "linear" && exponent.value_si != 1.0)
+        throw values.error("exponent", "attribute 'exponent' is " + exponent.as_written +
+                                           " but law is linear; expected exponent 1 for the "
+                                           "linear law (or law=\"hertz\" for n != 1)");
+      // n < 1 gives an infinite stiffness dN/dd at first touch.
+      if (exponent.value_si < 1.0)
+        throw values.error("exponent", "attribute 'exponent' is " + exponent.as_written +
+                                           "; expected a contact exponent >= 1");
+      contact.hertz_exponent = exponent.value_si;
+    } else {
+      contact.hertz_exponent = law == "linear" ? 1.0 : 1.5;
+    }
+    // A coefficient the chosen law ignores is a silent mistake: reject it.
+    if (law == "hunt-crossley" && contact.contact_damping_N_s_m != 0)
+      throw values.error("damping", "attribute 'damping' is " + values.quantity("damping").as_written +
+                                        " but law hunt-crossley does not use it; expected "
+                                        "damping 0 with hunt_crossley_damping for that law");
+    if (law != "hunt-crossley" && contact.hunt_crossley_damping_s_m != 0)
+      throw values.error("hunt_crossley_damping",
+                         "attribute 'hunt_crossley_damping' is " +
+                             values.quantity("hunt_crossley_damping").as_written + " but law is " +
+                             law + "; expected it only with law=\"hunt-crossley\"");
+
+    const std::string friction = values.choice("friction");
+    if (friction == "none") {
+      contact.friction_law = FrictionLaw::None;
+    } else {
+      contact.friction_law =
+          friction == "stribeck" ? FrictionLaw::Stribeck : FrictionLaw::ElasticStickSlip;
+      for (const char* coefficient : {"static_friction", "kinetic_friction"})
+        if (!values.has(coefficient))
+          throw values.error(coefficient, std::string("is missing attribute '") + coefficient +
+                                              "' (required unless friction=\"none\"); expected a "
+                                              "friction coefficient >= 0");
+    }
+    if (values.has("static_friction"))
+      contact.static_friction = values.number("static_friction", Bound::NonNegative, "a friction coefficient");
+    if (values.has("kinetic_friction"))
+      contact.kinetic_friction = values.number("kinetic_friction", Bound::NonNegative, "a friction coefficient");
+    if (contact.kinetic_friction > contact.static_friction)
+      throw values.error("kinetic_friction",
+                         "attribute 'kinetic_friction' is " + values.quantity("kinetic_friction").as_written +
+                             ", greater than static_friction " + trim(values.text("static_friction")) +
+                             "; expected kinetic friction <= static friction");
+    contact.stick_stiffness_N_m = values.number("stick_stiffness", Bound::Positive);
+    // ds/dt divides by the bristle damping.
+    contact.stick_damping_N_s_m = values.number("stick_damping", Bound::Positive);
+    contact.slip_transition_time_s = values.number("slip_transition_time", Bound::Positive);
+    contact.stribeck_velocity_m_s = values.number("stribeck_velocity", Bound::Positive);
+    contact.source_line = values.line();
+    return contact;
+  }
+
+  RaceSupportDescription readRaceSupport(const ElementValues& values,
+                                         const ModelDescription& model) const {
+    RaceSupportDescription support;
+    support.name = values.text("name");
+    support.race = reference(values, "race", {"race"}, "race");
+    support.stiffness_N_m = values.number("stiffness", Bound::NonNegative);
+    support.damping_N_s_m = values.number("damping", Bound::NonNegative);
+    support.torsional_damping_N_m_s_rad = values.number("torsional_damping", Bound::NonNegative);
+    support.drag_coefficient = values.number("drag_coefficient", Bound::NonNegative, "a drag coefficient");
+    if (values.has("drag_radius")) {
+      support.drag_radius_m = values.number("drag_radius", Bound::Positive, "a drag radius");
+    } else {
+      const auto contact = std::find_if(model.ring_contacts.begin(), model.ring_contacts.end(),
+                                        [&](const RingContactDescription& c) { return c.race == support.race; });
+      if (contact != model.ring_contacts.end()) {
+        support.drag_radius_m = model.ringRadius(*contact);
+      } else if (support.drag_coefficient > 0) {
+        throw values.error("drag_coefficient",
+                           "attribute 'drag_coefficient' is " +
+                               values.quantity("drag_coefficient").as_written +
+                               " but there is no drag_radius and no <ring_contact> on race '" +
+                               support.race + "' to take it from; expected a drag_radius");
+      }
+    }
+    support.source_line = values.line();
+    return support;
+  }
+
+  FailureEvent readFailure(const ElementValues& values) const {
+    static const std::vector<std::string> force_elements = {
+        "magnetic_bearing", "fluid_film_bearing", "shaft", "race_support", "ring_contact"};
+    FailureEvent failure;
+    failure.time_s = values.number("time", Bound::NonNegative, "a failure time");
+    failure.elements = values.names("elements");
+    for (const auto& name : failure.elements) reference(values, "elements", force_elements, "force element", name);
+    failure.source_line = values.line();
+    return failure;
+  }
+
+  StatePerturbation readPerturbation(const ElementValues& values) const {
+    StatePerturbation perturbation;
+    perturbation.time_s = values.number("time", Bound::NonNegative, "a perturbation time");
+    perturbation.body = reference(values, "body", {"station", "race"}, "station or race");
+    perturbation.dx_m = values.number("dx");
+    perturbation.dy_m = values.number("dy");
+    perturbation.source_line = values.line();
+    return perturbation;
+  }
+
+  static SimulationSettings readSimulation(const ElementValues& values) {
+    SimulationSettings simulation;
+    simulation.end_time_s = values.number("end_time", Bound::Positive, "an end time");
+    simulation.output_interval_s = values.number("output_interval", Bound::Positive, "an output interval");
+    if (simulation.output_interval_s > simulation.end_time_s)
+      throw values.error("output_interval",
+                         "attribute 'output_interval' is " + values.quantity("output_interval").as_written +
+                             ", longer than end_time " + values.quantity("end_time").as_written +
+                             "; expected output_interval <= end_time");
+    const std::string integrator = values.choice("integrator");
+    static const std::map<std::string, IntegratorKind> kinds = {
+        {"rk-merson", IntegratorKind::RungeKuttaMersonAdaptive},
+        {"rk3", IntegratorKind::RungeKutta3Fixed},
+        {"rk-merson-fixed", IntegratorKind::RungeKuttaMersonFixed},
+        {"cpodes", IntegratorKind::CPodes},
+        {"rk4", IntegratorKind::RungeKutta4Fixed},
+        {"dormand-prince", IntegratorKind::DormandPrinceAdaptive}};
+    simulation.integrator = kinds.at(integrator);
+    simulation.accuracy = values.number("accuracy", Bound::Positive, "an accuracy");
+    simulation.fixed_step_s = values.number("step", Bound::Positive, "a step");
+    simulation.source_line = values.line();
+    return simulation;
+  }
+
+  const FlatModel& flat_;
+  std::map<std::string, std::string> kind_of_name_;  // element name -> element tag
+};
+
+ModelDescription resolveAndConvert(FlatModel& flat, const std::string& source_file,
+                                   const std::vector<ParameterOverride>& overrides) {
+  Resolver resolver(flat);
+  resolver.indexElements();
+  for (const auto& set : flat.sets) resolver.applySet(set);
+  for (const auto& override_value : overrides)
+    resolver.applySet({override_value.path, override_value.value, kCommandLine, 0});
+  resolver.checkAllRequired();
+  return Converter(flat).convert(source_file);
+}
+
+}  // namespace
+
+ParameterOverride parseParameterOverride(const std::string& text) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos)
+    throw ModelError(kCommandLine, 0,
+                     "--set '" + text + "' has no '='; expected path=value, e.g. aux1.stiffness=5e7");
+  ParameterOverride result{trim(text.substr(0, equals)), trim(text.substr(equals + 1))};
+  const auto dot = result.path.find('.');
+  if (result.path.empty() || dot == std::string::npos || dot == 0 || dot + 1 == result.path.size())
+    throw ModelError(kCommandLine, 0,
+                     "--set '" + text + "' has path '" + result.path +
+                         "'; expected element.attribute, e.g. aux1.stiffness or simulation.end_time");
+  if (result.value.empty())
+    throw ModelError(kCommandLine, 0, "--set '" + text + "' has an empty value; expected path=value");
+  return result;
+}
+
+ModelDescription readModelFile(const std::string& path,
+                               const std::vector<ParameterOverride>& overrides) {
+  FlatModel flat;
+  Loader(flat).loadFile(path, "", 0);
+  return resolveAndConvert(flat, path, overrides);
+}
+
+ModelDescription readModelString(const std::string& xml, const std::string& source_name,
+                                 const std::vector<ParameterOverride>& overrides) {
+  FlatModel flat;
+  // Not a file: its key cannot collide with a real path, so a string cannot
+  // take part in an include cycle except through the files it includes.
+  Loader(flat).loadText(xml, source_name, fs::path(), "<string>" + source_name);
+  return resolveAndConvert(flat, source_name, overrides);
+}
+
+}  // namespace rotordrop

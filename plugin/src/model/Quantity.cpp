@@ -1,0 +1,146 @@
+#include "rotordrop/model/Quantity.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace rotordrop {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<QuantityDimension> buildDimensions() {
+  // The SI suffix comes first in each list; it is what messages append to a
+  // bare number. "um" is the ASCII spelling of the micro prefix; both the
+  // micro sign (U+00B5) and the Greek mu (U+03BC) are accepted because
+  // keyboards produce either.
+  return {
+      {QuantityKind::Dimensionless, "a plain number", "", {}},
+      {QuantityKind::Length,
+       "a length",
+       "m",
+       {{"m", 1.0}, {"mm", 1e-3}, {"um", 1e-6}, {"\u00b5m", 1e-6}, {"\u03bcm", 1e-6}}},
+      {QuantityKind::Time,
+       "a time",
+       "s",
+       {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"\u00b5s", 1e-6}, {"\u03bcs", 1e-6}}},
+      // Hz is revolutions per second here (a spin rate), not rad/s.
+      {QuantityKind::AngularSpeed,
+       "an angular speed",
+       "rad/s",
+       {{"rad/s", 1.0}, {"rpm", 2.0 * kPi / 60.0}, {"Hz", 2.0 * kPi}}},
+      {QuantityKind::Mass, "a mass", "kg", {{"kg", 1.0}, {"g", 1e-3}}},
+      {QuantityKind::PolarInertia,
+       "a polar moment of inertia",
+       "kg*m^2",
+       {{"kg*m^2", 1.0}, {"kg.m^2", 1.0}}},
+      {QuantityKind::Stiffness,
+       "a stiffness",
+       "N/m",
+       {{"N/m", 1.0}, {"N/mm", 1e3}, {"N/um", 1e6}}},
+      {QuantityKind::Damping,
+       "a damping coefficient",
+       "N*s/m",
+       {{"N*s/m", 1.0}, {"N.s/m", 1.0}, {"Ns/m", 1.0}}},
+      {QuantityKind::TorsionalStiffness,
+       "a torsional stiffness",
+       "N*m/rad",
+       {{"N*m/rad", 1.0}}},
+      {QuantityKind::TorsionalDamping,
+       "a torsional damping coefficient",
+       "N*m*s/rad",
+       {{"N*m*s/rad", 1.0}}},
+      {QuantityKind::Acceleration, "an acceleration", "m/s^2", {{"m/s^2", 1.0}}},
+      {QuantityKind::Velocity, "a velocity", "m/s", {{"m/s", 1.0}, {"mm/s", 1e-3}}},
+      {QuantityKind::InverseVelocity, "an inverse velocity", "s/m", {{"s/m", 1.0}}},
+      // N/m^n with n the contact's exponent: a suffix could not be checked
+      // against the exponent, so only bare SI numbers are accepted.
+      {QuantityKind::ContactStiffness, "a contact stiffness in N/m^n", "", {}},
+  };
+}
+
+std::string trim(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+const std::vector<QuantityDimension>& allQuantityDimensions() {
+  static const std::vector<QuantityDimension> dimensions = buildDimensions();
+  return dimensions;
+}
+
+bool isNumericKind(QuantityKind kind) {
+  for (const auto& dimension : allQuantityDimensions())
+    if (dimension.kind == kind) return true;
+  return false;
+}
+
+const QuantityDimension& quantityDimension(QuantityKind kind) {
+  for (const auto& dimension : allQuantityDimensions())
+    if (dimension.kind == kind) return dimension;
+  throw std::logic_error("quantityDimension: not a numeric kind");
+}
+
+std::string allowedUnitsText(QuantityKind kind) {
+  std::string text;
+  for (const auto& unit : quantityDimension(kind).units) {
+    if (!text.empty()) text += ", ";
+    text += unit.suffix;
+  }
+  return text;
+}
+
+Quantity parseQuantity(const std::string& raw_text, QuantityKind kind) {
+  const QuantityDimension& dimension = quantityDimension(kind);
+  const std::string text = trim(raw_text);
+  if (text.empty()) throw QuantityError("is empty; expected " + dimension.phrase);
+
+  // from_chars is locale-independent (strtod would read "1,5" in some
+  // locales) and rejects hex; it does not take a leading '+', so skip one.
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (*begin == '+') ++begin;
+  double value = 0;
+  const auto [number_end, error] = std::from_chars(begin, end, value);
+  if (error != std::errc() || number_end == begin)
+    throw QuantityError("is '" + text + "', which is not a number; expected " + dimension.phrase +
+                        (dimension.units.empty() ? "" : " (optionally with a unit: " +
+                                                            allowedUnitsText(kind) + ")"));
+  if (!std::isfinite(value))
+    throw QuantityError("is '" + text + "'; expected a finite number");
+
+  const std::string unit = trim(std::string(number_end, end));
+  Quantity result;
+  if (unit.empty()) {
+    result.value_si = value;
+    result.as_written = dimension.si_unit.empty() ? text : text + " " + dimension.si_unit;
+    return result;
+  }
+  for (const auto& accepted : dimension.units)
+    if (accepted.suffix == unit) {
+      result.value_si = value * accepted.to_si;
+      result.as_written = text;
+      return result;
+    }
+
+  if (dimension.units.empty()) {
+    if (kind == QuantityKind::ContactStiffness)
+      throw QuantityError("is '" + text + "'; expected a contact stiffness as a plain number in " +
+                          "SI units N/m^n (no unit suffix, because the unit depends on the " +
+                          "exponent n)");
+    throw QuantityError("is '" + text + "'; expected a plain number without a unit");
+  }
+  for (const auto& other : allQuantityDimensions())
+    for (const auto& accepted : other.units)
+      if (accepted.suffix == unit)
+        throw QuantityError("is '" + text + "': '" + unit + "' is a unit of " + other.phrase +
+                            "; expected " + dimension.phrase + " in one of " +
+                            allowedUnitsText(kind));
+  throw QuantityError("is '" + text + "': unknown unit '" + unit + "'; expected " +
+                      dimension.phrase + " in one of " + allowedUnitsText(kind));
+}
+
+}  // namespace rotordrop
