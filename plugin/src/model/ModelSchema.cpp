@@ -53,8 +53,8 @@ std::vector<ElementSchema> buildSchema() {
 
   schema.push_back({"rotordrop", false, true,
                     {required("format", K::FormatVersion, "model format version; must be 1"),
-                     optional("title", K::Text, "",
-                              "human-readable title; a case's title replaces its base's")},
+                     derived("title", K::Text, "the included base's title, else empty",
+                             "human-readable title; a case's title replaces its base's")},
                     "root element of every model file"});
 
   schema.push_back({"include", false, false,
@@ -133,7 +133,7 @@ std::vector<ElementSchema> buildSchema() {
         optional("torsional_damping", K::TorsionalDamping, "0",
                  "Cb_theta, viscous drag on race spin, >= 0"),
         optional("drag_coefficient", K::Dimensionless, "0",
-                 "mu_brg, rolling drag torque mu_brg |F| R on race spin, >= 0"),
+                 "mu_brg of the rolling drag torque mu_brg N R on race spin (N: support load), >= 0"),
         derived("drag_radius", K::Length,
                 "the ring radius (shaft radius + clearance) of the first ring_contact on this race",
                 "R of the drag torque, > 0; needed when drag_coefficient > 0")},
