@@ -593,3 +593,50 @@ TEST_F(IncludeTest, WrongFormatInAnIncludedFile) {
 
 }  // namespace
 }  // namespace rotordrop
+
+namespace rotordrop {
+namespace {
+
+TEST_F(IncludeTest, CaseSetsOverrideBaseSetsAndTheTitleFallsBackToTheBase) {
+  write("base.xml",
+        "<rotordrop format=\"1\" title=\"base title\">\n"
+        "<set path=\"A.mass\" value=\"2\"/>\n"
+        "<station name=\"A\" mass=\"1\" polar_inertia=\"0.1\" shaft_radius=\"0.05\"/>\n"
+        "<set path=\"simulation.end_time\" value=\"0.2\"/>\n"
+        "</rotordrop>\n");
+  // The case's set stands before the <include> and still wins over the base's.
+  const std::string case_file = write("case.xml",
+                                      "<rotordrop format=\"1\">\n"
+                                      "<set path=\"A.mass\" value=\"3\"/>\n"
+                                      "<include file=\"base.xml\"/>\n"
+                                      "</rotordrop>\n");
+  const ModelDescription model = readModelFile(case_file);
+  EXPECT_DOUBLE_EQ(model.stations.at(0).mass_kg, 3.0);
+  EXPECT_DOUBLE_EQ(model.simulation.end_time_s, 0.2);
+  EXPECT_EQ(model.title, "base title");
+  // The command line wins over both.
+  EXPECT_DOUBLE_EQ(readModelFile(case_file, {parseParameterOverride("A.mass=4")}).stations.at(0).mass_kg,
+                   4.0);
+}
+
+TEST_F(IncludeTest, StringModelsIncludeRelativeToTheWorkingDirectory) {
+  write("base.xml",
+        "<rotordrop format=\"1\">\n"
+        "<station name=\"A\" mass=\"1\" polar_inertia=\"0.1\" shaft_radius=\"0.05\"/>\n"
+        "</rotordrop>\n");
+  const fs::path previous = fs::current_path();
+  fs::current_path(directory_);
+  ModelDescription model;
+  try {
+    model = readModelString("<rotordrop format=\"1\"><include file=\"base.xml\"/></rotordrop>", "text");
+  } catch (...) {
+    fs::current_path(previous);
+    throw;
+  }
+  fs::current_path(previous);
+  EXPECT_EQ(model.stations.size(), 1u);
+  EXPECT_EQ(model.source_file, "text");
+}
+
+}  // namespace
+}  // namespace rotordrop

@@ -211,5 +211,28 @@ TEST(Overrides, ChangingTheLawChangesTheDefaultExponent) {
   EXPECT_DOUBLE_EQ(byName(model.ring_contacts, "contact3").hertz_exponent, 1.0);
 }
 
+TEST(Overrides, ErrorsOfOverridesOnACaseFileSayCommandLine) {
+  try {
+    readModelFile(kModels + "/cases/A_journal_active.xml",
+                  {parseParameterOverride("contact1.kinetic_friction=0.9")});
+    ADD_FAILURE() << "kinetic friction above static friction was accepted";
+  } catch (const ModelError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "command line: <ring_contact name=\"contact1\"> attribute 'kinetic_friction' is 0.9, "
+              "greater than static_friction 0.5; expected kinetic friction <= static friction");
+  }
+  try {
+    readModelFile(kModels + "/cases/A_journal_active.xml",
+                  {parseParameterOverride("aux1.stifness=5e7")});
+    ADD_FAILURE() << "a misspelt attribute was accepted";
+  } catch (const ModelError& error) {
+    EXPECT_EQ(error.file(), "command line");
+    EXPECT_EQ(error.message(),
+              "--set 'aux1.stifness=5e7': <race_support name=\"aux1\"> has no attribute "
+              "'stifness'; expected one of: name, race, stiffness, damping, torsional_damping, "
+              "drag_coefficient, drag_radius");
+  }
+}
+
 }  // namespace
 }  // namespace rotordrop

@@ -200,12 +200,16 @@ class Loader {
       model_.title_given = true;
     }
 
+    // A file's own sets apply after those of every file it includes, so a
+    // case overrides its base wherever its <set> stands.
+    std::vector<PendingSet> own_sets;
     for (const tinyxml2::XMLNode* node = root->FirstChild(); node; node = node->NextSibling()) {
       rejectText(*node, display_path, "<rotordrop>");
       const tinyxml2::XMLElement* child = node->ToElement();
       if (!child) continue;  // comments
-      readChild(*child, display_path, base_dir);
+      readChild(*child, display_path, base_dir, own_sets);
     }
+    model_.sets.insert(model_.sets.end(), own_sets.begin(), own_sets.end());
     include_stack_.pop_back();
   }
 
@@ -253,7 +257,8 @@ class Loader {
     return raw;
   }
 
-  void readChild(const tinyxml2::XMLElement& child, const std::string& file, const fs::path& base_dir) {
+  void readChild(const tinyxml2::XMLElement& child, const std::string& file, const fs::path& base_dir,
+                 std::vector<PendingSet>& own_sets) {
     const std::string tag = child.Name();
     const ElementSchema* schema = findElementSchema(tag);
     if (!schema || tag == "rotordrop") {
@@ -277,7 +282,7 @@ class Loader {
       loadFile(included.string(), file, raw.line);
     } else if (tag == "set") {
       checkRequired(raw);
-      model_.sets.push_back({raw.find("path")->text, raw.find("value")->text, file, raw.line});
+      own_sets.push_back({raw.find("path")->text, raw.find("value")->text, file, raw.line});
     } else {
       model_.elements.push_back(std::move(raw));
     }
