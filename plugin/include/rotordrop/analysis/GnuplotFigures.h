@@ -1,0 +1,52 @@
+#pragma once
+// The paper's figure layout drawn with gnuplot from a results folder: a row
+// per station (orbit before the drop; orbit after the drop with the clearance
+// circle; x and y against time; normal contact force against time) and a row
+// with race spin and rotor spin against time. Units: um, s, kN, rpm.
+//
+// Files written into the results folder (kept so a user can restyle):
+//   drop_figure.gp   the gnuplot script (run `gnuplot drop_figure.gp` there)
+//   drop_figure.dat  its data, columns named in the header comment
+//   drop_figure.png, drop_figure.svg   the figures
+//   gnuplot.log      what gnuplot printed
+
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+
+#include "rotordrop/analysis/RunSummary.h"
+#include "rotordrop/trajectory/Trajectory.h"
+
+namespace rotordrop {
+
+/// A figure could not be drawn; what() says why and what to do.
+class FigureError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Paths of what drawDropFigures wrote.
+struct FigureFiles {
+  std::string script, data, png, svg, log;
+};
+
+/// Where the results folder's files are, by the layout `rotordrop run --out`
+/// writes: DIR/summary.json and DIR/trajectory.csv.
+std::string summaryPath(const std::string& results_dir);
+std::string trajectoryPath(const std::string& results_dir);
+
+/// Reads the folder, writes script and data, runs gnuplot. Throws FigureError
+/// if the folder lacks a file, if gnuplot is not on PATH (the script and data
+/// are written first, so they can be run later), or if gnuplot fails.
+FigureFiles drawDropFigures(const std::string& results_dir);
+
+/// Full path of an executable found on PATH, or "" if there is none.
+std::string findExecutableOnPath(const std::string& program);
+
+/// The data file: one row per sample, in plot units (see its header).
+void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajectory& trajectory);
+/// The script that draws drop_figure.png and .svg from data_file_name.
+void writeFigureScript(std::ostream& out, const ResultsInfo& info,
+                       const std::string& data_file_name);
+
+}  // namespace rotordrop

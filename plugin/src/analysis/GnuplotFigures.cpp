@@ -1,0 +1,479 @@
+#include "rotordrop/analysis/GnuplotFigures.h"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <tuple>
+#include <vector>
+
+namespace rotordrop {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRpmPerRadPerS = 60.0 / (2 * kPi);
+constexpr const char* kScriptName = "drop_figure.gp";
+constexpr const char* kDataName = "drop_figure.dat";
+constexpr const char* kLogName = "gnuplot.log";
+
+// 1-based gnuplot column numbers of the data file; writeFigureData and
+// writeFigureScript both use this so they cannot disagree.
+struct Columns {
+  std::size_t stations, races, contacts;
+  int time() const { return 1; }
+  int stationX(std::size_t s) const { return static_cast<int>(2 + 3 * s); }
+  int stationY(std::size_t s) const { return stationX(s) + 1; }
+  int stationSpin(std::size_t s) const { return stationX(s) + 2; }
+  int raceX(std::size_t r) const { return static_cast<int>(2 + 3 * stations + 3 * r); }
+  int raceY(std::size_t r) const { return raceX(r) + 1; }
+  int raceSpin(std::size_t r) const { return raceX(r) + 2; }
+  int contactForce(std::size_t c) const {
+    return static_cast<int>(2 + 3 * stations + 3 * races + 2 * c);
+  }
+  int contactPenetration(std::size_t c) const { return contactForce(c) + 1; }
+};
+
+Columns columnsOf(const ResultsInfo& info) {
+  return {info.station_names.size(), info.race_names.size(), info.contacts.size()};
+}
+
+// A double-quoted gnuplot string literal.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "\\n";  // gnuplot reads \n in double quotes as a line break
+      continue;
+    }
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// The orbit is drawn with gravity pointing down the page: the coordinate
+// along gravity is the vertical axis, reversed when gravity is positive.
+struct OrbitAxes {
+  bool vertical_is_x = true;
+  bool reverse_vertical = true;
+};
+
+OrbitAxes orbitAxes(const ResultsInfo& info) {
+  OrbitAxes axes;
+  const double gx = info.gravity_x_m_s2, gy = info.gravity_y_m_s2;
+  if (gx == 0 && gy == 0) return {false, false};  // no gravity: x right, y up
+  axes.vertical_is_x = std::abs(gx) >= std::abs(gy);
+  axes.reverse_vertical = (axes.vertical_is_x ? gx : gy) > 0;
+  return axes;
+}
+
+// The contact whose clearance circle a station's orbit is drawn with: the
+// smallest clearance at that station (as in the metrics).
+const ResultsInfo::Contact* stationContact(const ResultsInfo& info, const std::string& station) {
+  const ResultsInfo::Contact* chosen = nullptr;
+  for (const auto& c : info.contacts)
+    if (c.station == station && (!chosen || c.radial_clearance_m < chosen->radial_clearance_m))
+      chosen = &c;
+  return chosen;
+}
+
+bool isFile(const std::string& path) {
+  struct stat status {};
+  return ::stat(path.c_str(), &status) == 0 && S_ISREG(status.st_mode);
+}
+
+bool isDirectory(const std::string& path) {
+  struct stat status {};
+  return ::stat(path.c_str(), &status) == 0 && S_ISDIR(status.st_mode);
+}
+
+long fileSize(const std::string& path) {
+  struct stat status {};
+  return ::stat(path.c_str(), &status) == 0 ? static_cast<long>(status.st_size) : -1;
+}
+
+std::string joinPath(const std::string& dir, const std::string& name) {
+  if (dir.empty()) return name;
+  return dir.back() == '/' ? dir + name : dir + "/" + name;
+}
+
+std::string lastLines(const std::string& path, int count) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  std::string out;
+  for (std::size_t i = lines.size() > static_cast<std::size_t>(count) ? lines.size() - count : 0;
+       i < lines.size(); ++i)
+    out += "\n  " + lines[i];
+  return out;
+}
+
+// Runs program with the one argument in directory dir, stdout and stderr to
+// log_path; returns the exit status (-1 if it could not be started).
+int runInDirectory(const std::string& program, const std::string& argument,
+                   const std::string& dir, const std::string& log_path) {
+  const pid_t child = ::fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log >= 0) {
+      ::dup2(log, STDOUT_FILENO);
+      ::dup2(log, STDERR_FILENO);
+      ::close(log);
+    }
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    ::execl(program.c_str(), program.c_str(), argument.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A round tic spacing giving about two tics on each side of zero, so the
+// small orbit panels do not crowd their labels.
+double niceStep(double extent) {
+  const double raw = extent / 2;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double factor : {1.0, 2.0, 5.0})
+    if (factor * decade >= raw) return factor * decade;
+  return 10 * decade;
+}
+
+double maxAfterDropRadius_um(const Trajectory& trajectory, std::size_t station, double t_drop) {
+  double radius = 0;
+  for (const auto& sample : trajectory.samples)
+    if (std::isnan(t_drop) || sample.time_s >= t_drop)
+      radius = std::max(radius, std::hypot(sample.stations[station].x_m,
+                                           sample.stations[station].y_m));
+  return radius * 1e6;
+}
+
+}  // namespace
+
+std::string summaryPath(const std::string& results_dir) {
+  return joinPath(results_dir, "summary.json");
+}
+
+std::string trajectoryPath(const std::string& results_dir) {
+  return joinPath(results_dir, "trajectory.csv");
+}
+
+std::string findExecutableOnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (!path) return "";
+  std::stringstream entries(path);
+  std::string dir;
+  while (std::getline(entries, dir, ':')) {
+    const std::string candidate = joinPath(dir.empty() ? "." : dir, program);
+    if (isFile(candidate) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajectory& trajectory) {
+  const Columns columns = columnsOf(info);
+  out << "# rotordrop figure data: " << info.title << "\n# columns:";
+  out << " 1 t [s]";
+  for (std::size_t s = 0; s < info.station_names.size(); ++s) {
+    const auto& name = info.station_names[s];
+    out << ", " << columns.stationX(s) << ' ' << name << ".x [um], " << columns.stationY(s) << ' '
+        << name << ".y [um], " << columns.stationSpin(s) << ' ' << name << ".spin [rpm]";
+  }
+  for (std::size_t r = 0; r < info.race_names.size(); ++r) {
+    const auto& name = info.race_names[r];
+    out << ", " << columns.raceX(r) << ' ' << name << ".x [um], " << columns.raceY(r) << ' '
+        << name << ".y [um], " << columns.raceSpin(r) << ' ' << name << ".spin [rpm]";
+  }
+  for (std::size_t c = 0; c < info.contacts.size(); ++c) {
+    const auto& name = info.contacts[c].name;
+    out << ", " << columns.contactForce(c) << ' ' << name << ".normal_force [kN], "
+        << columns.contactPenetration(c) << ' ' << name << ".penetration [um]";
+  }
+  out << '\n' << std::setprecision(9);
+  for (const auto& sample : trajectory.samples) {
+    out << sample.time_s;
+    for (const auto* bodies : {&sample.stations, &sample.races})
+      for (const auto& body : *bodies)
+        out << ' ' << body.x_m * 1e6 << ' ' << body.y_m * 1e6 << ' '
+            << body.spin_rad_s * kRpmPerRadPerS;
+    for (const auto& contact : sample.contacts)
+      out << ' ' << contact.normal_force_N * 1e-3 << ' ' << contact.penetration_m * 1e6;
+    out << '\n';
+  }
+}
+
+namespace {
+
+// Everything the script needs beyond ResultsInfo: the extent of each
+// after-drop orbit (to size its panel so that both the clearance circle and
+// the orbit fit).
+void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& data_file_name,
+                 const std::vector<double>& after_drop_radius_um) {
+  const Columns columns = columnsOf(info);
+  const OrbitAxes axes = orbitAxes(info);
+  const bool has_drop = !std::isnan(info.drop_time_s);
+  const std::size_t station_rows = info.station_names.size();
+  const int rows = static_cast<int>(station_rows) + 1;
+  const int width_px = 1800, height_px = 380 * rows + 120;
+
+  out << "# Drawn by 'rotordrop plot'. Restyle freely and rerun in this folder:\n"
+         "#   gnuplot " << kScriptName << "                  (PNG and SVG)\n"
+         "#   gnuplot -e \"formats='svg'\" " << kScriptName << "  (one format)\n"
+         "# Layout as in the paper: one row per station - orbit before the drop, orbit\n"
+         "# after the drop with the clearance circle, x and y against time, normal\n"
+         "# contact force against time - and a last row with race and rotor spin.\n"
+         "# Orbits are drawn with gravity pointing down the page.\n\n";
+  out << "set encoding utf8\n";
+  out << "data = " << quoted(data_file_name) << '\n';
+  out << "t_drop = " << (has_drop ? info.drop_time_s : 0.0) << "  # s, first failure\n";
+  out << "t_end = " << info.end_time_s << "  # s\n";
+  out << "if (!exists(\"formats\")) formats = \"png svg\"\n";
+  out << "title_text = " << quoted(info.title + (info.parameters.empty() ? "" : "\n" + info.parameters) +
+                                   "\n" + info.engine + " engine, " + info.integrator)
+      << "\n\n";
+
+  const char* horizontal_name = axes.vertical_is_x ? "y" : "x";
+  const char* vertical_name = axes.vertical_is_x ? "x" : "y";
+  const std::string vertical_label = std::string(vertical_name) + " [µm]" +
+                                     (axes.reverse_vertical ? " (down)" : "");
+  auto horizontal_column = [&](std::size_t s) {
+    return axes.vertical_is_x ? columns.stationY(s) : columns.stationX(s);
+  };
+  auto vertical_column = [&](std::size_t s) {
+    return axes.vertical_is_x ? columns.stationX(s) : columns.stationY(s);
+  };
+  auto race_horizontal = [&](std::size_t r) {
+    return axes.vertical_is_x ? columns.raceY(r) : columns.raceX(r);
+  };
+  auto race_vertical = [&](std::size_t r) {
+    return axes.vertical_is_x ? columns.raceX(r) : columns.raceY(r);
+  };
+
+  // Explicit placement rather than "layout": the spin row has two panels
+  // each two columns wide. Fractions of the canvas, top margin for the title.
+  const double top_margin = 0.055;
+  const double row_height = (1.0 - top_margin) / rows;
+  auto place = [&](int column, int row, int span) {
+    std::ostringstream placement;
+    placement << "  set origin " << 0.25 * column << "," << 1.0 - top_margin - (row + 1) * row_height
+              << "\n";
+    return std::make_pair(placement.str(), std::to_string(0.25 * span) + "," + std::to_string(row_height));
+  };
+
+  out << "do for [format in formats] {\n";
+  out << "  if (format eq \"png\") {\n"
+         "    set terminal pngcairo noenhanced size " << width_px << "," << height_px
+      << " font \"Sans,10\"\n"
+         "    set output \"drop_figure.png\"\n"
+         "  } else {\n"
+         "    set terminal svg noenhanced size " << width_px << "," << height_px
+      << " dynamic font \"Sans,10\" background \"white\"\n"
+         "    set output \"drop_figure.svg\"\n"
+         "  }\n";
+  out << "  set multiplot title title_text font \",12\"\n";
+  out << "  set grid\n  set key top right font \",8\" samplen 2\n";
+
+  for (std::size_t s = 0; s < station_rows; ++s) {
+    const int row = static_cast<int>(s);
+    const std::string& name = info.station_names[s];
+    const auto* contact = stationContact(info, name);
+    const int h = horizontal_column(s), v = vertical_column(s);
+    int race = -1;
+    if (contact && !contact->race.empty())
+      for (std::size_t r = 0; r < info.race_names.size(); ++r)
+        if (info.race_names[r] == contact->race) race = static_cast<int>(r);
+    out << "\n  # ---- " << name << " ----\n";
+
+    // 1. Orbit before the drop (or the whole run if nothing fails).
+    auto [origin, size] = place(0, row, 1);
+    out << origin << "  set size ratio -1 " << size << "\n  set autoscale xy\n"
+        << "  set xlabel \"" << horizontal_name << " [µm]\"\n"
+        << "  set ylabel " << quoted(vertical_label) << '\n'
+        << (axes.reverse_vertical ? "  set yrange [*:*] reverse\n" : "  set yrange [*:*] noreverse\n");
+    if (has_drop) {
+      out << "  set title " << quoted(name + " orbit before the drop") << " . sprintf(\" (0 - %g s)\", t_drop)\n";
+      out << "  plot data using (($1 < t_drop) ? $" << h << " : NaN):" << v
+          << " with lines lc rgb \"#1f5fa8\" notitle\n";
+    } else {
+      out << "  set title " << quoted(name + " orbit (whole run)") << '\n';
+      out << "  plot data using " << h << ':' << v << " with lines lc rgb \"#1f5fa8\" notitle\n";
+    }
+
+    // 2. Orbit after the drop, with the clearance circle centred on the
+    // housing (crossing it means the race or ring is deflected).
+    std::tie(origin, size) = place(1, row, 1);
+    const double c_um = contact ? contact->radial_clearance_m * 1e6 : 0.0;
+    const double extent = std::max(1.15 * c_um, 1.05 * after_drop_radius_um[s]);
+    std::string title = name + (has_drop ? " orbit after the drop" : " orbit");
+    if (contact)
+      title += ", clearance " + std::to_string(static_cast<long>(std::lround(c_um))) + " µm";
+    out << origin << "  set size ratio -1 " << size << "\n  set title " << quoted(title) << '\n';
+    if (extent > 0) {
+      const double step = niceStep(extent);
+      out << "  set xtics " << step << "\n  set ytics " << step << '\n';
+      out << "  set xrange [" << -extent << ":" << extent << "]\n";
+      if (axes.reverse_vertical) out << "  set yrange [" << extent << ":" << -extent << "]\n";
+      else out << "  set yrange [" << -extent << ":" << extent << "]\n";
+    }
+    out << "  plot ";
+    if (contact)
+      out << "sample [a=0:2*pi:pi/90] '+' using (" << c_um << "*cos(a)):(" << c_um
+          << "*sin(a)) with lines lw 2 lc rgb \"#c03030\" title \"clearance\", \\\n       ";
+    if (race >= 0)
+      out << "data using (($1 >= t_drop) ? $" << race_horizontal(race) << " : NaN):"
+          << race_vertical(race) << " with lines lc rgb \"#a0a0a0\" title "
+          << quoted(info.race_names[race] + " centre") << ", \\\n       ";
+    out << "data using (($1 >= t_drop) ? $" << h << " : NaN):" << v
+        << " with lines lc rgb \"#1f5fa8\" title " << quoted(name + " centre") << '\n';
+    out << "  set autoscale xy\n  set yrange [*:*] noreverse\n  set xtics autofreq\n  set ytics autofreq\n";
+
+    // 3. x and y against time.
+    std::tie(origin, size) = place(2, row, 1);
+    out << origin << "  set size noratio " << size << '\n'
+        << "  set title " << quoted(name + " displacement") << '\n'
+        << "  set xlabel \"t [s]\"\n  set ylabel \"[µm]\"\n  set xrange [0:t_end]\n";
+    if (has_drop)
+      out << "  set arrow 1 from t_drop, graph 0 to t_drop, graph 1 nohead dt 2 lc rgb \"gray40\"\n";
+    out << "  plot data using 1:" << columns.stationX(s)
+        << " with lines lc rgb \"#1f5fa8\" title \"x\", \\\n"
+        << "       data using 1:" << columns.stationY(s)
+        << " with lines lc rgb \"#e07b00\" title \"y\"\n";
+
+    // 4. Normal contact force of every contact at this station.
+    std::tie(origin, size) = place(3, row, 1);
+    out << origin << "  set size noratio " << size << '\n'
+        << "  set title " << quoted(name + " normal contact force") << '\n'
+        << "  set ylabel \"N [kN]\"\n";
+    std::vector<std::size_t> station_contacts;
+    for (std::size_t c = 0; c < info.contacts.size(); ++c)
+      if (info.contacts[c].station == name) station_contacts.push_back(c);
+    if (station_contacts.empty()) {
+      out << "  set label 1 \"no contact at this station\" at graph 0.5, 0.5 center\n"
+             "  plot [0:t_end] [0:1] NaN notitle\n  unset label 1\n";
+    } else {
+      out << "  plot ";
+      for (std::size_t k = 0; k < station_contacts.size(); ++k) {
+        const auto c = station_contacts[k];
+        out << (k ? ", \\\n       " : "") << "data using 1:" << columns.contactForce(c)
+            << " with lines title " << quoted(info.contacts[c].name);
+      }
+      out << '\n';
+    }
+    out << "  unset arrow 1\n";
+  }
+
+  // Last row: race spin and rotor (station) spin, each two columns wide.
+  const int spin_row = static_cast<int>(station_rows);
+  out << "\n  # ---- spins ----\n";
+  auto [origin, size] = place(0, spin_row, 2);
+  out << origin << "  set size noratio " << size << '\n'
+      << "  set title \"race spin\"\n  set ylabel \"[rpm]\"\n";
+  if (has_drop)
+    out << "  set arrow 1 from t_drop, graph 0 to t_drop, graph 1 nohead dt 2 lc rgb \"gray40\"\n";
+  if (info.race_names.empty()) {
+    out << "  set label 1 \"no races\" at graph 0.5, 0.5 center\n"
+           "  plot [0:t_end] [0:1] NaN notitle\n  unset label 1\n";
+  } else {
+    out << "  plot ";
+    for (std::size_t r = 0; r < info.race_names.size(); ++r)
+      out << (r ? ", \\\n       " : "") << "data using 1:" << columns.raceSpin(r)
+          << " with lines title " << quoted(info.race_names[r]);
+    out << '\n';
+  }
+  std::tie(origin, size) = place(2, spin_row, 2);
+  out << origin << "  set size noratio " << size << '\n'
+      << "  set title \"rotor spin\"\n  set ylabel \"[rpm]\"\n  plot ";
+  for (std::size_t s = 0; s < station_rows; ++s)
+    out << (s ? ", \\\n       " : "") << "data using 1:" << columns.stationSpin(s)
+        << " with lines title " << quoted(info.station_names[s]);
+  out << "\n  unset arrow 1\n  unset multiplot\n  set output\n}\n";
+}
+
+}  // namespace
+
+void writeFigureScript(std::ostream& out, const ResultsInfo& info,
+                       const std::string& data_file_name) {
+  writeScript(out, info, data_file_name, std::vector<double>(info.station_names.size(), 0.0));
+}
+
+
+FigureFiles drawDropFigures(const std::string& results_dir) {
+  if (!isDirectory(results_dir))
+    throw FigureError("results folder '" + results_dir + "' does not exist");
+  const std::string summary = summaryPath(results_dir);
+  const std::string csv = trajectoryPath(results_dir);
+  for (const auto& required : {summary, csv})
+    if (!isFile(required))
+      throw FigureError("results folder '" + results_dir + "' is incomplete: " + required +
+                        " is missing ('rotordrop run MODEL --out " + results_dir +
+                        "' writes summary.json and trajectory.csv)");
+
+  ResultsInfo info;
+  Trajectory trajectory;
+  try {
+    info = readResultsInfo(summary);
+    std::ifstream in(csv);
+    trajectory = readTrajectoryCsv(in, csv, info.race_names);
+  } catch (const std::runtime_error& error) {
+    throw FigureError(error.what());
+  }
+  if (trajectory.samples.empty()) throw FigureError(csv + ": no samples to plot");
+  if (trajectory.station_names != info.station_names ||
+      trajectory.contact_names.size() != info.contacts.size())
+    throw FigureError(csv + " does not match " + summary +
+                      " (different stations or contacts: files of two runs?)");
+  for (std::size_t c = 0; c < info.contacts.size(); ++c)
+    if (trajectory.contact_names[c] != info.contacts[c].name)
+      throw FigureError(csv + " does not match " + summary + ": contact " + std::to_string(c) +
+                        " is '" + trajectory.contact_names[c] + "' there, '" +
+                        info.contacts[c].name + "' here");
+
+  FigureFiles files;
+  files.script = joinPath(results_dir, kScriptName);
+  files.data = joinPath(results_dir, kDataName);
+  files.png = joinPath(results_dir, "drop_figure.png");
+  files.svg = joinPath(results_dir, "drop_figure.svg");
+  files.log = joinPath(results_dir, kLogName);
+  {
+    std::ofstream data(files.data);
+    writeFigureData(data, info, trajectory);
+    std::vector<double> radius(info.station_names.size());
+    for (std::size_t s = 0; s < radius.size(); ++s)
+      radius[s] = maxAfterDropRadius_um(trajectory, s, info.drop_time_s);
+    std::ofstream script(files.script);
+    writeScript(script, info, kDataName, radius);
+    if (!data || !script) throw FigureError("cannot write into '" + results_dir + "'");
+  }
+
+  const std::string gnuplot = findExecutableOnPath("gnuplot");
+  if (gnuplot.empty())
+    throw FigureError("gnuplot was not found on PATH; install it (Debian: apt install "
+                      "gnuplot-nox) and run 'gnuplot " + std::string(kScriptName) + "' in " +
+                      results_dir + " (script and data are already written there)");
+  std::remove(files.png.c_str());
+  std::remove(files.svg.c_str());
+  const int status = runInDirectory(gnuplot, kScriptName, results_dir, files.log);
+  if (status != 0)
+    throw FigureError("gnuplot failed (exit status " + std::to_string(status) + ") on " +
+                      files.script + "; its last words (" + files.log + "):" +
+                      lastLines(files.log, 8));
+  for (const auto& figure : {files.png, files.svg})
+    if (fileSize(figure) <= 0)
+      throw FigureError("gnuplot did not write " + figure + "; see " + files.log +
+                        lastLines(files.log, 8));
+  return files;
+}
+
+}  // namespace rotordrop
