@@ -1,0 +1,570 @@
+// rotordrop compare: runs the Simbody plugin and the independent direct
+// formulation on the same model and reports where they agree.
+//
+// Deterministic quantities (motion before the first impact, first contact
+// times, first impact peaks) are compared point to point and gate the exit
+// code. After the first impacts the motion of a dropped rotor can depend on
+// nanometres (docs/sensitivity.md); with --perturbations N the command runs N
+// perturbed copies of the drop in each engine, classifies every window metric
+// as robust (its spread under the perturbations is within tolerance in both
+// engines) or sensitive, gates the robust ones point to point and compares
+// the sensitive ones only as statistics.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Command.h"
+#include "rotordrop/analysis/DropMetrics.h"
+#include "rotordrop/direct/DirectEngine.h"
+#include "rotordrop/direct/EngineComparison.h"
+#include "rotordrop/model/ModelReader.h"
+#include "rotordrop/simbody/SimbodyEngine.h"
+#include "rotordrop/trajectory/JsonWriter.h"
+
+namespace rotordrop::app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+
+const char* kHelp = R"(usage: rotordrop compare MODEL.xml [options]
+
+Runs MODEL in both formulations - the Simbody plugin and the independent
+direct formulation - and reports, as a table and as JSON:
+  * before the first impact: the largest difference of every station's
+    displacement, absolute and relative to its clearance;
+  * per contact: the first contact time and the first impact's peak normal
+    force (resolved between samples, see docs/direct-formulation.md);
+  * per window after the drop (default: [drop, drop+0.1 s] and
+    [drop+0.1 s, drop+0.2 s]): peak and mean normal force, number of impacts,
+    contact fraction and mean race spin;
+  * wall time and right-hand-side evaluations of each engine and their ratio,
+    measured in this run.
+The exit code is 1 when a deterministic quantity (or, with --perturbations,
+a robust window metric) disagrees beyond its tolerance; every tolerance is
+printed with the value it bounds.
+
+options:
+  --set PATH=VALUE        override a model parameter (repeatable), as for 'run'
+  --out DIR               also write DIR/compare.json and both trajectories
+                          (DIR/simbody.csv, DIR/direct.csv)
+  --json                  print the JSON report on stdout instead of the table
+  --accuracy A            accuracy of both adaptive integrators (default 1e-8;
+                          the comparison is of the formulations, so the
+                          integrators are run tight)
+  --output-interval S     sampling of both runs (default 1e-5 s: a 0.1 ms
+                          grid cannot place a contact to 1 us or catch the
+                          peak of a 0.4 ms contact oscillation)
+  --direct-integrator K   dormand-prince (default) or rk4 (fixed step, the
+                          model's step, default 1e-5 s)
+  --windows A:B[,C:D...]  windows in seconds after the drop (first failure
+                          time), default 0:0.1,0.1:0.2
+  --perturbations N       also run N perturbed copies of the drop in each
+                          engine (default 0): at the first failure time the
+                          body given by --perturb-body is moved by
+                          --perturbation-size in direction 2*pi*k/N
+  --perturb-body NAME     body to move (default: the first station)
+  --perturbation-size M   size of the move in metres (default 1e-9)
+  --tol-displacement F    pre-impact displacement difference, as a fraction
+                          of the clearance (default 1e-6)
+  --tol-contact-time S    first contact time difference in s (default 1e-6)
+  --tol-peak-force F      first impact peak force, relative (default 0.005)
+  --tol-window F          robust window metrics, relative (default 0.005;
+                          absolute floors: 1 N, 0.005 of contact fraction,
+                          0.5 rad/s of race spin, 0 impacts)
+  --contact-threshold N   normal force that counts as contact (default 1 N)
+)";
+
+struct Options {
+  std::string model_path;
+  std::vector<ParameterOverride> overrides;
+  std::string out_dir;
+  bool json = false;
+  double accuracy = 1e-8;
+  double output_interval_s = 1e-5;
+  bool direct_rk4 = false;
+  std::vector<std::pair<double, double>> windows = {{0.0, 0.1}, {0.1, 0.2}};
+  int perturbations = 0;
+  std::string perturb_body;
+  double perturbation_size_m = 1e-9;
+  double tol_displacement = 1e-6;
+  double tol_contact_time_s = 1e-6;
+  double tol_peak_force = 0.005;
+  double tol_window = 0.005;
+  double contact_threshold_N = 1.0;
+};
+
+double parseNumber(const std::string& option, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument("trailing characters");
+    return value;
+  } catch (const std::exception&) {
+    throw UsageError(option + " expects a number, got '" + text + "'");
+  }
+}
+
+Options parseOptions(const std::vector<std::string>& args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto next = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    auto positive = [&](const std::string& text) {
+      const double v = parseNumber(a, text);
+      if (!(v > 0)) throw UsageError(a + " must be positive, got '" + text + "'");
+      return v;
+    };
+    if (a == "--set") o.overrides.push_back(parseParameterOverride(next()));
+    else if (a == "--out") o.out_dir = next();
+    else if (a == "--json") o.json = true;
+    else if (a == "--accuracy") o.accuracy = positive(next());
+    else if (a == "--output-interval") o.output_interval_s = positive(next());
+    else if (a == "--direct-integrator") {
+      const std::string& k = next();
+      if (k == "rk4") o.direct_rk4 = true;
+      else if (k == "dormand-prince") o.direct_rk4 = false;
+      else throw UsageError("--direct-integrator expects rk4 or dormand-prince, got '" + k + "'");
+    } else if (a == "--windows") {
+      o.windows.clear();
+      std::stringstream list(next());
+      std::string item;
+      while (std::getline(list, item, ',')) {
+        const auto colon = item.find(':');
+        if (colon == std::string::npos) throw UsageError("--windows expects A:B[,C:D...], got '" + item + "'");
+        const double start = parseNumber(a, item.substr(0, colon)), end = parseNumber(a, item.substr(colon + 1));
+        if (!(end > start)) throw UsageError("--windows: window '" + item + "' must end after it starts");
+        o.windows.push_back({start, end});
+      }
+      if (o.windows.empty()) throw UsageError("--windows needs at least one window");
+    } else if (a == "--perturbations") {
+      const double n = parseNumber(a, next());
+      if (n < 0 || n != std::floor(n) || n > 1000) throw UsageError("--perturbations expects a count 0..1000");
+      o.perturbations = static_cast<int>(n);
+    } else if (a == "--perturb-body") o.perturb_body = next();
+    else if (a == "--perturbation-size") o.perturbation_size_m = positive(next());
+    else if (a == "--tol-displacement") o.tol_displacement = positive(next());
+    else if (a == "--tol-contact-time") o.tol_contact_time_s = positive(next());
+    else if (a == "--tol-peak-force") o.tol_peak_force = positive(next());
+    else if (a == "--tol-window") o.tol_window = positive(next());
+    else if (a == "--contact-threshold") o.contact_threshold_N = positive(next());
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    else if (o.model_path.empty()) o.model_path = a;
+    else throw UsageError("more than one model given ('" + o.model_path + "', '" + a + "')");
+  }
+  if (o.model_path.empty()) throw UsageError("no MODEL.xml given");
+  return o;
+}
+
+// ---------------------------------------------------------------- metrics
+
+/// One scalar a run produces, with how two values of it are compared.
+struct MetricSpec {
+  std::string name;   // e.g. "contact1 [0.1, 0.2] s peak normal force"
+  std::string key;    // JSON key, e.g. "contact1.window1.peak_normal_force_N"
+  std::string unit;
+  double relative_tolerance = 0;
+  double absolute_floor = 0;  // tolerance = max(relative * |reference|, floor)
+  bool deterministic = false; // compared point to point always
+};
+
+struct RunMetrics {
+  Trajectory trajectory;
+  std::vector<double> values;  // one per MetricSpec
+};
+
+double windowMeanRaceSpin(const Trajectory& t, int race, double start, double end) {
+  if (race < 0) return kNaN;
+  double sum = 0;
+  int count = 0;
+  for (const auto& s : t.samples)
+    if (s.time_s >= start && s.time_s < end + 1e-12) {
+      sum += s.races[race].spin_rad_s;
+      ++count;
+    }
+  return count ? sum / count : kNaN;
+}
+
+double firstFailureTime(const ModelDescription& m) {
+  double t = kNaN;
+  for (const auto& f : m.failures)
+    if (std::isnan(t) || f.time_s < t) t = f.time_s;
+  return t;
+}
+
+class Comparison {
+ public:
+  Comparison(const ModelDescription& model, const Options& options) : model_(model), options_(options) {
+    drop_s_ = firstFailureTime(model);
+    const double base = std::isnan(drop_s_) ? 0.0 : drop_s_;
+    for (std::size_t w = 0; w < options.windows.size(); ++w) {
+      const double start = base + options.windows[w].first, end = std::min(model.simulation.end_time_s, base + options.windows[w].second);
+      if (end > start) windows_.push_back({windowLabel(start, end), start, end});
+    }
+    for (const auto& c : model.ring_contacts) {
+      specs_.push_back({c.name + " first contact time", c.name + ".first_contact_time_s", "s", 0,
+                        options.tol_contact_time_s, true});
+      specs_.push_back({c.name + " first impact peak force", c.name + ".first_impact_peak_force_N", "N",
+                        options.tol_peak_force, 1.0, true});
+    }
+    for (std::size_t w = 0; w < windows_.size(); ++w)
+      for (const auto& c : model.ring_contacts) {
+        const std::string n = c.name + " " + windows_[w].label + " ";
+        const std::string k = c.name + ".window" + std::to_string(w) + ".";
+        specs_.push_back({n + "peak normal force", k + "peak_normal_force_N", "N", options.tol_window, 1.0, false});
+        specs_.push_back({n + "mean normal force", k + "mean_normal_force_N", "N", options.tol_window, 1.0, false});
+        specs_.push_back({n + "impacts", k + "impact_count", "", 0, 0.0, false});
+        specs_.push_back({n + "contact fraction", k + "contact_fraction", "", 0, 0.005, false});
+        if (!c.race.empty())
+          specs_.push_back({n + "mean race spin", k + "mean_race_spin_rad_s", "rad/s", options.tol_window, 0.5, false});
+      }
+  }
+
+  static std::string windowLabel(double start, double end) {
+    char text[64];
+    std::snprintf(text, sizeof text, "[%.3g, %.3g] s", start, end);
+    return text;
+  }
+
+  const std::vector<MetricSpec>& specs() const { return specs_; }
+  const std::vector<TimeWindow>& windows() const { return windows_; }
+  double dropTime() const { return drop_s_; }
+
+  RunMetrics evaluate(Trajectory trajectory) const {
+    RunMetrics r;
+    MetricsSettings settings;
+    settings.whirl.contact_force_threshold_N = options_.contact_threshold_N;
+    const DropMetrics drop = computeDropMetrics(model_, trajectory, windows_, settings);
+    for (std::size_t j = 0; j < model_.ring_contacts.size(); ++j) {
+      r.values.push_back(direct::firstContactTime(trajectory, j));
+      r.values.push_back(direct::firstImpactPeak(trajectory, j, options_.contact_threshold_N).peak_force_N);
+    }
+    for (std::size_t w = 0; w < windows_.size(); ++w)
+      for (std::size_t j = 0; j < model_.ring_contacts.size(); ++j) {
+        const auto& cw = drop.contacts[j].windows[w];
+        r.values.push_back(cw.peak_normal_force_N);
+        r.values.push_back(cw.mean_normal_force_N);
+        r.values.push_back(cw.impact_count);
+        r.values.push_back(cw.contact_fraction);
+        if (!model_.ring_contacts[j].race.empty())
+          r.values.push_back(windowMeanRaceSpin(trajectory, model_.raceIndex(model_.ring_contacts[j].race),
+                                                windows_[w].start_s, windows_[w].end_s));
+      }
+    r.trajectory = std::move(trajectory);
+    return r;
+  }
+
+  double tolerance(std::size_t i, double reference) const {
+    const MetricSpec& s = specs_[i];
+    return std::max(s.relative_tolerance * std::abs(reference), s.absolute_floor);
+  }
+
+ private:
+  const ModelDescription& model_;
+  const Options& options_;
+  double drop_s_ = kNaN;
+  std::vector<TimeWindow> windows_;
+  std::vector<MetricSpec> specs_;
+};
+
+// Two values agree within tol; two NaNs (e.g. "never touched" in both) agree.
+bool agree(double a, double b, double tol) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::abs(a - b) <= tol;
+}
+
+struct Ensemble {
+  double min = kNaN, max = kNaN, mean = kNaN, stddev = kNaN;
+  int count = 0;
+  double spread() const { return max - min; }
+};
+
+Ensemble ensembleOf(const std::vector<RunMetrics>& runs, std::size_t metric) {
+  Ensemble e;
+  double sum = 0, sum2 = 0;
+  for (const auto& r : runs) {
+    const double v = r.values[metric];
+    if (std::isnan(v)) continue;
+    e.min = e.count ? std::min(e.min, v) : v;
+    e.max = e.count ? std::max(e.max, v) : v;
+    sum += v;
+    sum2 += v * v;
+    ++e.count;
+  }
+  if (e.count) {
+    e.mean = sum / e.count;
+    e.stddev = std::sqrt(std::max(0.0, sum2 / e.count - e.mean * e.mean));
+  }
+  return e;
+}
+
+ModelDescription engineModel(const ModelDescription& base, const Options& o, bool direct) {
+  ModelDescription m = base;
+  m.simulation.accuracy = o.accuracy;
+  m.simulation.output_interval_s = o.output_interval_s;
+  if (direct)
+    m.simulation.integrator = o.direct_rk4 ? IntegratorKind::RungeKutta4Fixed : IntegratorKind::DormandPrinceAdaptive;
+  else if (m.simulation.integrator == IntegratorKind::RungeKutta4Fixed ||
+           m.simulation.integrator == IntegratorKind::DormandPrinceAdaptive)
+    m.simulation.integrator = IntegratorKind::RungeKuttaMersonAdaptive;
+  return m;
+}
+
+ModelDescription perturbedModel(ModelDescription m, const Options& o, double drop_s, int k) {
+  StatePerturbation p;
+  p.time_s = drop_s;
+  p.body = o.perturb_body.empty() ? m.stations.at(0).name : o.perturb_body;
+  const double angle = 2 * kPi * k / std::max(1, o.perturbations);
+  p.dx_m = o.perturbation_size_m * std::cos(angle);
+  p.dy_m = o.perturbation_size_m * std::sin(angle);
+  m.perturbations.push_back(p);
+  return m;
+}
+
+std::string fmt(double v, const char* pattern = "%.6g") {
+  if (std::isnan(v)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, v);
+  return text;
+}
+
+int run(const std::vector<std::string>& args) {
+  const Options o = parseOptions(args);
+  const ModelDescription model = readModelFile(o.model_path, o.overrides);
+  if (!o.perturb_body.empty() && model.stationIndex(o.perturb_body) < 0 && model.raceIndex(o.perturb_body) < 0)
+    throw UsageError("--perturb-body: the model has no station or race '" + o.perturb_body + "'");
+  Comparison cmp(model, o);
+  if (o.perturbations > 0 && std::isnan(cmp.dropTime()))
+    throw UsageError("--perturbations needs a failure (the drop) in the model");
+
+  auto progressLine = [&](const std::string& what) {
+    if (!o.json) std::cerr << "  running " << what << "...\n";
+  };
+  progressLine("simbody");
+  const RunMetrics simbody = cmp.evaluate(simulateWithSimbody(engineModel(model, o, false)));
+  progressLine("direct");
+  const RunMetrics direct_run = cmp.evaluate(simulateDirect(engineModel(model, o, true)));
+  const auto& ts = simbody.trajectory;
+  const auto& td = direct_run.trajectory;
+
+  // Before the first impact (the earliest contact in either engine).
+  double first_impact_s = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < model.ring_contacts.size(); ++j)
+    for (const auto* r : {&simbody, &direct_run}) {
+      const double t = r->values[2 * j];
+      if (!std::isnan(t)) first_impact_s = std::min(first_impact_s, t);
+    }
+  const std::vector<double> separation = direct::largestStationSeparation(ts, td, first_impact_s);
+  std::vector<double> station_clearance(model.stations.size(), kNaN);
+  for (const auto& c : model.ring_contacts) {
+    double& clearance = station_clearance[model.stationIndex(c.station)];
+    if (std::isnan(clearance) || c.radial_clearance_m < clearance) clearance = c.radial_clearance_m;
+  }
+
+  std::vector<RunMetrics> simbody_runs, direct_runs;
+  for (int k = 0; k < o.perturbations; ++k) {
+    progressLine("perturbed drop " + std::to_string(k + 1) + "/" + std::to_string(o.perturbations));
+    simbody_runs.push_back(cmp.evaluate(simulateWithSimbody(engineModel(perturbedModel(model, o, cmp.dropTime(), k), o, false))));
+    direct_runs.push_back(cmp.evaluate(simulateDirect(engineModel(perturbedModel(model, o, cmp.dropTime(), k), o, true))));
+    simbody_runs.back().trajectory.samples.clear();
+    direct_runs.back().trajectory.samples.clear();
+  }
+
+  bool all_ok = true;
+  struct Row {
+    std::string verdict;  // "ok", "DIFFERS", "robust ok", "sensitive", "reported"
+    double tolerance;
+    bool robust;
+    Ensemble simbody, direct;
+    /// Largest |simbody_k - direct_k| over the perturbed runs k: the two
+    /// engines given the same perturbation (NaN without perturbations).
+    double paired_difference;
+  };
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < cmp.specs().size(); ++i) {
+    const MetricSpec& spec = cmp.specs()[i];
+    const double a = simbody.values[i], b = direct_run.values[i];
+    const double tol = cmp.tolerance(i, b);
+    Row row{"", tol, false, {}, {}, kNaN};
+    if (o.perturbations > 0) {
+      row.paired_difference = 0;
+      for (int k = 0; k < o.perturbations; ++k) {
+        const double d = std::abs(simbody_runs[k].values[i] - direct_runs[k].values[i]);
+        if (!std::isnan(d)) row.paired_difference = std::max(row.paired_difference, d);
+      }
+      row.simbody = ensembleOf(simbody_runs, i);
+      row.direct = ensembleOf(direct_runs, i);
+      // Spread over the perturbed runs and the unperturbed one.
+      auto withBase = [&](Ensemble e, double base) {
+        if (!std::isnan(base)) {
+          e.min = std::isnan(e.min) ? base : std::min(e.min, base);
+          e.max = std::isnan(e.max) ? base : std::max(e.max, base);
+        }
+        return e;
+      };
+      const Ensemble se = withBase(row.simbody, a), de = withBase(row.direct, b);
+      const bool nan_mixed = (row.simbody.count != o.perturbations) || (row.direct.count != o.perturbations);
+      row.robust = !nan_mixed && se.spread() <= tol && de.spread() <= tol;
+      if (std::isnan(a) && std::isnan(b) && row.simbody.count == 0 && row.direct.count == 0) row.robust = true;
+    }
+    const bool point_ok = agree(a, b, tol);
+    if (spec.deterministic) {
+      row.verdict = point_ok ? "ok" : "DIFFERS";
+      all_ok = all_ok && point_ok;
+    } else if (o.perturbations > 0 && row.robust) {
+      row.verdict = point_ok ? "robust, ok" : "robust, DIFFERS";
+      all_ok = all_ok && point_ok;
+    } else if (o.perturbations > 0) {
+      // Sensitive: do the two engines' ensembles overlap?
+      const bool overlap = !(row.simbody.max < row.direct.min || row.direct.max < row.simbody.min);
+      row.verdict = overlap ? "sensitive, ranges overlap" : "sensitive, ranges apart";
+    } else {
+      row.verdict = point_ok ? "reported (agree)" : "reported (differ)";
+    }
+    rows.push_back(row);
+  }
+  std::vector<bool> separation_ok;
+  for (std::size_t i = 0; i < separation.size(); ++i) {
+    const double c = station_clearance[i];
+    const double tol = std::isnan(c) ? kNaN : o.tol_displacement * c;
+    const bool ok = std::isnan(tol) || separation[i] <= tol;
+    separation_ok.push_back(ok);
+    all_ok = all_ok && ok;
+  }
+
+  const auto& ss = ts.statistics;
+  const auto& ds = td.statistics;
+  const double wall_ratio = ss.wall_time_s / ds.wall_time_s;
+  const double rhs_ratio = static_cast<double>(ss.rhs_evaluations) / static_cast<double>(ds.rhs_evaluations);
+
+  auto writeJson = [&](std::ostream& out) {
+    JsonWriter json(out);
+    json.beginObject();
+    json.member("format", "rotordrop-compare-1").member("model", o.model_path).member("title", model.title);
+    json.member("passed", all_ok);
+    json.member("output_interval_s", o.output_interval_s).member("accuracy", o.accuracy);
+    json.key("engines").beginArray();
+    for (const auto* st : {&ss, &ds}) {
+      json.beginObject().member("engine", st->engine).member("integrator", st->integrator)
+          .member("wall_time_s", st->wall_time_s).member("steps_taken", st->steps_taken)
+          .member("rhs_evaluations", st->rhs_evaluations).endObject();
+    }
+    json.endArray();
+    json.member("wall_time_ratio_simbody_over_direct", wall_ratio);
+    json.member("rhs_ratio_simbody_over_direct", rhs_ratio);
+    json.key("before_first_impact").beginObject();
+    json.member("until_s", std::isfinite(first_impact_s) ? first_impact_s : model.simulation.end_time_s);
+    json.key("stations").beginArray();
+    for (std::size_t i = 0; i < separation.size(); ++i)
+      json.beginObject().member("name", model.stations[i].name).member("largest_difference_m", separation[i])
+          .member("clearance_m", station_clearance[i])
+          .member("largest_difference_over_clearance", separation[i] / station_clearance[i])
+          .member("tolerance_over_clearance", o.tol_displacement).member("ok", static_cast<bool>(separation_ok[i]))
+          .endObject();
+    json.endArray().endObject();
+    json.key("windows").beginArray();
+    for (const auto& w : cmp.windows())
+      json.beginObject().member("label", w.label).member("start_s", w.start_s).member("end_s", w.end_s).endObject();
+    json.endArray();
+    if (o.perturbations > 0)
+      json.key("perturbations").beginObject().member("count", o.perturbations)
+          .member("body", o.perturb_body.empty() ? model.stations.at(0).name : o.perturb_body)
+          .member("size_m", o.perturbation_size_m).member("time_s", cmp.dropTime()).endObject();
+    json.key("metrics").beginArray();
+    for (std::size_t i = 0; i < cmp.specs().size(); ++i) {
+      const auto& spec = cmp.specs()[i];
+      const Row& row = rows[i];
+      json.beginObject().member("key", spec.key).member("name", spec.name).member("unit", spec.unit)
+          .member("deterministic", spec.deterministic).member("simbody", simbody.values[i])
+          .member("direct", direct_run.values[i]).member("difference", simbody.values[i] - direct_run.values[i])
+          .member("tolerance", row.tolerance).member("verdict", row.verdict);
+      if (o.perturbations > 0) {
+        json.member("robust", row.robust).member("paired_perturbed_difference", row.paired_difference);
+        for (const auto& [label, e] : {std::pair<const char*, const Ensemble&>{"simbody_perturbed", row.simbody},
+                                        std::pair<const char*, const Ensemble&>{"direct_perturbed", row.direct}})
+          json.key(label).beginObject().member("count", e.count).member("min", e.min).member("max", e.max)
+              .member("mean", e.mean).member("stddev", e.stddev).endObject();
+      }
+      json.endObject();
+    }
+    json.endArray();
+    json.endObject();
+    out << '\n';
+  };
+
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    std::ofstream json_file(o.out_dir + "/compare.json");
+    writeJson(json_file);
+    std::ofstream a(o.out_dir + "/simbody.csv"), b(o.out_dir + "/direct.csv");
+    writeTrajectoryCsv(ts, a);
+    writeTrajectoryCsv(td, b);
+    if (!json_file || !a || !b) throw std::runtime_error("cannot write into '" + o.out_dir + "'");
+  }
+  if (o.json) {
+    writeJson(std::cout);
+    return all_ok ? 0 : 1;
+  }
+
+  std::printf("%s\n  model %s; both sampled every %g s, adaptive accuracy %g\n\n", model.title.c_str(),
+              o.model_path.c_str(), o.output_interval_s, o.accuracy);
+  std::printf("%-9s %-52s %10s %9s %11s\n", "engine", "integrator", "wall [s]", "steps", "rhs evals");
+  for (const auto* st : {&ss, &ds})
+    std::printf("%-9s %-52s %10.4f %9lld %11lld\n", st->engine.c_str(), st->integrator.c_str(), st->wall_time_s,
+                st->steps_taken, st->rhs_evaluations);
+  std::printf("simbody / direct: wall time %.3g, rhs evaluations %.3g (same run)\n\n", wall_ratio, rhs_ratio);
+
+  std::printf("Before the first impact (t < %s s): largest station displacement difference\n",
+              fmt(std::isfinite(first_impact_s) ? first_impact_s : model.simulation.end_time_s, "%.7f").c_str());
+  std::printf("  %-10s %14s %14s %14s  %s\n", "station", "|dr| [m]", "|dr| / c", "tolerance / c", "verdict");
+  for (std::size_t i = 0; i < separation.size(); ++i)
+    std::printf("  %-10s %14.4g %14.4g %14.4g  %s\n", model.stations[i].name.c_str(), separation[i],
+                separation[i] / station_clearance[i], o.tol_displacement, separation_ok[i] ? "ok" : "DIFFERS");
+  std::printf("\n  %-52s %15s %15s %12s %11s  %s\n", "metric", "simbody", "direct", "difference", "tolerance", "verdict");
+  for (std::size_t i = 0; i < cmp.specs().size(); ++i) {
+    const auto& spec = cmp.specs()[i];
+    const double a = simbody.values[i], b = direct_run.values[i];
+    const char* pattern = spec.unit == "s" ? "%.9f" : "%.6g";
+    std::string name = spec.name + (spec.unit.empty() ? "" : " [" + spec.unit + "]");
+    std::printf("  %-52s %15s %15s %12s %11s  %s\n", name.c_str(), fmt(a, pattern).c_str(), fmt(b, pattern).c_str(),
+                fmt(a - b, "%.3g").c_str(), fmt(rows[i].tolerance, "%.3g").c_str(), rows[i].verdict.c_str());
+    if (o.perturbations > 0 && !spec.deterministic)
+      std::printf("  %-52s   perturbed: simbody %s..%s (mean %s)  direct %s..%s (mean %s)  paired |diff| <= %s\n", "",
+                  fmt(rows[i].simbody.min).c_str(), fmt(rows[i].simbody.max).c_str(), fmt(rows[i].simbody.mean).c_str(),
+                  fmt(rows[i].direct.min).c_str(), fmt(rows[i].direct.max).c_str(), fmt(rows[i].direct.mean).c_str(),
+                  fmt(rows[i].paired_difference, "%.3g").c_str());
+  }
+  if (o.perturbations > 0) {
+    // Deterministic metrics also get their perturbation spread printed, so
+    // that their robustness is measured rather than assumed.
+    std::printf("\n  perturbation spread of the point-to-point metrics (%d runs, %g m at %s s on %s):\n",
+                o.perturbations, o.perturbation_size_m, fmt(cmp.dropTime()).c_str(),
+                (o.perturb_body.empty() ? model.stations.at(0).name : o.perturb_body).c_str());
+    for (std::size_t i = 0; i < cmp.specs().size(); ++i)
+      if (cmp.specs()[i].deterministic)
+        std::printf("  %-52s simbody %10.3g  direct %10.3g  (tolerance %.3g) %s; paired |diff| <= %.3g\n",
+                    cmp.specs()[i].name.c_str(), rows[i].simbody.spread(), rows[i].direct.spread(), rows[i].tolerance,
+                    rows[i].robust ? "robust" : "SENSITIVE", rows[i].paired_difference);
+  }
+  std::printf("\n%s\n", all_ok ? "PASS: every deterministic quantity agrees within its tolerance"
+                               : "FAIL: a deterministic quantity differs beyond its tolerance");
+  return all_ok ? 0 : 1;
+}
+
+const CommandRegistration registration(Command{
+    "compare", "run both formulations (Simbody, direct) on one model and compare them", kHelp, run});
+
+}  // namespace
+}  // namespace rotordrop::app
