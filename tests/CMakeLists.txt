@@ -17,12 +17,18 @@ function(rotordrop_test_suite name folder)
     ROTORDROP_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ROTORDROP_APP="$<TARGET_FILE:rotordrop_app>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # NO_PRETTY_VALUES: parameter values are structs, whose byte dumps would be
+  # unreadable test names.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
 
 rotordrop_test_suite(test_model model rotordrop_model)
 rotordrop_test_suite(test_simbody simbody rotordrop Eigen3::Eigen)
 rotordrop_test_suite(test_direct direct rotordrop_direct rotordrop)
 rotordrop_test_suite(test_analysis analysis rotordrop_analysis rotordrop)
+rotordrop_test_suite(test_app app)
+if(TARGET test_app)
+  add_dependencies(test_app rotordrop_app)
+endif()
 
 add_subdirectory(install)

@@ -69,5 +69,37 @@ TEST(DropEvents, FirstContactComesAfterTheFreeFallTime) {
   }
 }
 
+// The measured pitfall: Force::disable() on a force owning Z states leaves
+// their derivatives at the last value. A failed rotordrop contact must freeze
+// its anchor instead, and apply nothing.
+TEST(DropEvents, FailedContactFreezesItsFrictionStateAndAppliesNothing) {
+  ModelDescription model = journalBearingLost();
+  FailureEvent contact_failure;
+  contact_failure.time_s = 0.11;  // after the first impact at about 0.107 s
+  contact_failure.elements = {"contact1"};
+  model.failures.push_back(contact_failure);
+  SimbodyRotorModel rotor(model);
+  const RingContact& contact1 = rotor.contacts()[0];
+  RungeKuttaMersonIntegrator integrator(rotor.system());
+  integrator.setAccuracy(1e-6);
+  TimeStepper stepper(rotor.system(), integrator);
+  stepper.initialize(rotor.makeInitialState());
+  stepper.stepTo(0.1099);
+  const double anchor_before_m = contact1.getAnchorDeflection(stepper.getState());
+  stepper.stepTo(0.1101);
+  const double anchor_at_failure_m = contact1.getAnchorDeflection(stepper.getState());
+  const double sliding_at_failure = contact1.getSlidingState(stepper.getState());
+  ASSERT_NE(anchor_before_m, 0.0) << "the anchor must have been loaded by the impact";
+  for (double t = 0.111; t <= 0.13; t += 1e-3) {
+    stepper.stepTo(t);
+    const State& state = stepper.getState();
+    EXPECT_EQ(contact1.getAnchorDeflection(state), anchor_at_failure_m);
+    EXPECT_EQ(contact1.getSlidingState(state), sliding_at_failure);
+    const auto report = contact1.calcReport(state);
+    EXPECT_EQ(report.normal_force_N, 0.0);
+    EXPECT_EQ(report.friction_force_N, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace rotordrop
