@@ -72,6 +72,8 @@ TEST(DropMetrics, ImpactsFirstContactPeakAndMeanForce) {
   // (4 * 10 + 80 + 10 * 20 + 2 * 5) kN over 17 contact samples.
   EXPECT_NEAR(aux1.mean_normal_force_in_contact_N, 330e3 / 17, 1e-6);
   EXPECT_NEAR(aux1.contact_fraction, 17.0 / 301.0, 1e-12);
+  EXPECT_NEAR(aux1.last_impact_time_s, 0.250, 1e-12);
+  EXPECT_TRUE(std::isnan(aux1.settled_since_s));  // open at the end of the run
   // -F_t v = 200 W on 10 samples: 9 full intervals + 2 half intervals.
   EXPECT_NEAR(aux1.friction_energy_J, 200.0 * 10 * kDt_s, 1e-9);
 
@@ -137,6 +139,33 @@ TEST(DropMetrics, OrbitExtentRelativeToTheClearance) {
   EXPECT_EQ(m2.contact, "journal");
   EXPECT_NEAR(m2.max_radius_over_clearance, 0.25, 1e-12);
   EXPECT_NEAR(m2.max_relative_radius_over_clearance, 0.25, 1e-12);
+}
+
+TEST(DropMetrics, SettledSinceTheLastImpactWhenContactLastsToTheEnd) {
+  const auto model = syntheticModel();
+  // Episodes start at 0.110 and 0.180 s; the second lasts to the end.
+  const auto trajectory = makeTrajectory(model, kDt_s, 0.3, [](int i, TrajectorySample& sample) {
+    if ((i >= 110 && i < 150) || i >= 180) sample.contacts[0].normal_force_N = 200;
+  });
+  const auto aux1 = computeDropMetrics(model, trajectory).contacts[0];
+  EXPECT_EQ(aux1.impact_count, 2);
+  EXPECT_NEAR(aux1.last_impact_time_s, 0.180, 1e-12);
+  EXPECT_NEAR(aux1.settled_since_s, 0.180, 1e-12);
+}
+
+TEST(DropMetrics, RmsMotionMeasuresWhatIsLeftOfTheOrbit) {
+  const auto model = syntheticModel();
+  // After 0.2 s M1 circles at radius 30 um about (100, 0) um: RMS distance
+  // from the mean is the radius. Before, it sits still at the origin.
+  const auto trajectory = makeTrajectory(model, 1e-4, 0.3, [](int i, TrajectorySample& sample) {
+    const double t = i * 1e-4;
+    if (t < 0.2) return;
+    sample.stations[0].x_m = 100e-6 + 30e-6 * std::cos(2 * kPi * 100 * t);
+    sample.stations[0].y_m = 30e-6 * std::sin(2 * kPi * 100 * t);
+  });
+  const auto m1 = computeDropMetrics(model, trajectory).stations[0];
+  EXPECT_NEAR(m1.windows[0].rms_motion_m, 0.0, 1e-15);
+  EXPECT_NEAR(m1.windows[2].rms_motion_m, 30e-6, 0.1e-6);
 }
 
 TEST(DropMetrics, RotorSpeedLossIsInertiaWeighted) {

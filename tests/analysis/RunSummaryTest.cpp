@@ -117,10 +117,13 @@ TEST(RunSummaryPrint, OneVerdictLinePerBearing) {
   std::ostringstream out;
   printRunSummary(out, model, trajectory, computeDropMetrics(model, trajectory));
   const std::string text = out.str();
-  EXPECT_NE(text.find("aux1 (M1 in race1, c = 200 um): rolling at rest at the bottom in drop"),
+  EXPECT_NE(text.find("aux1 (M1 in race1, c = 200 um): 0.1-0.2 s rolling at rest at the bottom "
+                      "(in contact 100 %, up to 0 deg from the bottom)"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("then backward whirl at 60 Hz in after drop"), std::string::npos) << text;
+  EXPECT_NE(text.find(", 0.2-0.3 s backward whirl at 60 Hz (in contact 100 %"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("1 impact,"), std::string::npos) << text;
   EXPECT_NE(text.find("journal (M2 in fixed ring, c = 300 um): no contact"), std::string::npos)
       << text;
   EXPECT_NE(text.find("aux3 (M3 in race3"), std::string::npos) << text;

@@ -94,6 +94,8 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
   metrics.shaft_radius_m = model.stations[station].shaft_radius_m;
   metrics.first_contact_time_s = kNaN;
   metrics.peak_normal_force_time_s = kNaN;
+  metrics.last_impact_time_s = kNaN;
+  metrics.settled_since_s = kNaN;
   metrics.peak_penetration_m = -std::numeric_limits<double>::infinity();
 
   std::vector<double> forces;
@@ -106,6 +108,8 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
     metrics.peak_penetration_m = std::max(metrics.peak_penetration_m, contact.penetration_m);
     if (contact.normal_force_N > threshold) {
       if (!metrics.touched) metrics.first_contact_time_s = samples[s].time_s;
+      if (s == 0 || samples[s - 1].contacts[index].normal_force_N <= threshold)
+        metrics.last_impact_time_s = samples[s].time_s;
       metrics.touched = true;
       ++contact_samples;
       contact_force_sum += contact.normal_force_N;
@@ -124,6 +128,8 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
     }
   }
   if (!metrics.touched) metrics.peak_normal_force_time_s = kNaN;
+  if (samples.back().contacts[index].normal_force_N > threshold)
+    metrics.settled_since_s = metrics.last_impact_time_s;
   metrics.impact_count = countContactEpisodes(forces, threshold);
   metrics.contact_fraction =
       static_cast<double>(contact_samples) / static_cast<double>(samples.size());
@@ -219,27 +225,40 @@ StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& t
   metrics.final_spin_rad_s = samples.back().stations[index].spin_rad_s;
 
   auto extent = [&](const TimeWindow* window, double& max_radius, double& ratio,
-                    double& relative_ratio) {
+                    double& relative_ratio, double* rms_motion) {
     max_radius = 0;
     double max_relative = 0;
+    double sum_x = 0, sum_y = 0, sum_squares = 0;
+    std::size_t count = 0;
     for (const auto& sample : samples) {
       if (window && !inWindow(sample.time_s, *window, samples.back().time_s)) continue;
       const auto& body = sample.stations[index];
       max_radius = std::max(max_radius, std::hypot(body.x_m, body.y_m));
+      sum_x += body.x_m;
+      sum_y += body.y_m;
+      sum_squares += body.x_m * body.x_m + body.y_m * body.y_m;
+      ++count;
       double x, y;
       relativePosition(sample, static_cast<int>(index), race, x, y);
       max_relative = std::max(max_relative, std::hypot(x, y));
     }
     ratio = max_radius / metrics.radial_clearance_m;  // NaN without a contact
     relative_ratio = max_relative / metrics.radial_clearance_m;
+    if (rms_motion) {
+      // Mean square distance from the mean: E|r|^2 - |E r|^2.
+      const double n = static_cast<double>(count);
+      *rms_motion = count ? std::sqrt(std::max(
+                                0.0, sum_squares / n - (sum_x * sum_x + sum_y * sum_y) / (n * n)))
+                          : kNaN;
+    }
   };
   extent(nullptr, metrics.max_radius_m, metrics.max_radius_over_clearance,
-         metrics.max_relative_radius_over_clearance);
+         metrics.max_relative_radius_over_clearance, nullptr);
   for (const auto& window : windows) {
     StationWindowMetrics w;
     w.window = window;
     extent(&window, w.max_radius_m, w.max_radius_over_clearance,
-           w.max_relative_radius_over_clearance);
+           w.max_relative_radius_over_clearance, &w.rms_motion_m);
     metrics.windows.push_back(w);
   }
   return metrics;

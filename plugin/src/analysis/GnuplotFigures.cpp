@@ -151,13 +151,29 @@ double niceStep(double extent) {
   return 10 * decade;
 }
 
-double maxAfterDropRadius_um(const Trajectory& trajectory, std::size_t station, double t_drop) {
-  double radius = 0;
-  for (const auto& sample : trajectory.samples)
+// What the script needs to size the orbit panels of one station, in um.
+struct OrbitExtents {
+  double after_drop_radius = 0;  // largest |r| after the drop
+  // Bounding box of the orbit before the drop (whole run without a drop).
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+};
+
+OrbitExtents orbitExtents(const Trajectory& trajectory, std::size_t station, double t_drop) {
+  OrbitExtents extents;
+  bool first = true;
+  for (const auto& sample : trajectory.samples) {
+    const double x = sample.stations[station].x_m * 1e6, y = sample.stations[station].y_m * 1e6;
     if (std::isnan(t_drop) || sample.time_s >= t_drop)
-      radius = std::max(radius, std::hypot(sample.stations[station].x_m,
-                                           sample.stations[station].y_m));
-  return radius * 1e6;
+      extents.after_drop_radius = std::max(extents.after_drop_radius, std::hypot(x, y));
+    if (std::isnan(t_drop) || sample.time_s < t_drop) {
+      extents.x_min = first ? x : std::min(extents.x_min, x);
+      extents.x_max = first ? x : std::max(extents.x_max, x);
+      extents.y_min = first ? y : std::min(extents.y_min, y);
+      extents.y_max = first ? y : std::max(extents.y_max, y);
+      first = false;
+    }
+  }
+  return extents;
 }
 
 }  // namespace
@@ -220,7 +236,7 @@ namespace {
 // after-drop orbit (to size its panel so that both the clearance circle and
 // the orbit fit).
 void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& data_file_name,
-                 const std::vector<double>& after_drop_radius_um) {
+                 const std::vector<OrbitExtents>& extents) {
   const Columns columns = columnsOf(info);
   const OrbitAxes axes = orbitAxes(info);
   const bool has_drop = !std::isnan(info.drop_time_s);
@@ -296,12 +312,23 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
         if (info.race_names[r] == contact->race) race = static_cast<int>(r);
     out << "\n  # ---- " << name << " ----\n";
 
-    // 1. Orbit before the drop (or the whole run if nothing fails).
+    // 1. Orbit before the drop (or the whole run if nothing fails): equal
+    // scales on a square box centred on the orbit, so its shape is true even
+    // when the sag is much larger than the unbalance orbit.
     auto [origin, size] = place(0, row, 1);
-    out << origin << "  set size ratio -1 " << size << "\n  set autoscale xy\n"
+    const auto& e = extents[s];
+    const double h_mid = axes.vertical_is_x ? 0.5 * (e.y_min + e.y_max) : 0.5 * (e.x_min + e.x_max);
+    const double v_mid = axes.vertical_is_x ? 0.5 * (e.x_min + e.x_max) : 0.5 * (e.y_min + e.y_max);
+    double half_span = 0.55 * std::max(e.x_max - e.x_min, e.y_max - e.y_min);
+    if (!(half_span > 1e-6)) half_span = 1.0;  // a body at rest: show +-1 um
+    out << origin << "  set size ratio -1 " << size << '\n'
         << "  set xlabel \"" << horizontal_name << " [µm]\"\n"
         << "  set ylabel " << quoted(vertical_label) << '\n'
-        << (axes.reverse_vertical ? "  set yrange [*:*] reverse\n" : "  set yrange [*:*] noreverse\n");
+        << "  set xrange [" << h_mid - half_span << ":" << h_mid + half_span << "]\n";
+    if (axes.reverse_vertical)
+      out << "  set yrange [" << v_mid + half_span << ":" << v_mid - half_span << "]\n";
+    else
+      out << "  set yrange [" << v_mid - half_span << ":" << v_mid + half_span << "]\n";
     if (has_drop) {
       out << "  set title " << quoted(name + " orbit before the drop") << " . sprintf(\" (0 - %g s)\", t_drop)\n";
       out << "  plot data using (($1 < t_drop) ? $" << h << " : NaN):" << v
@@ -315,7 +342,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     // housing (crossing it means the race or ring is deflected).
     std::tie(origin, size) = place(1, row, 1);
     const double c_um = contact ? contact->radial_clearance_m * 1e6 : 0.0;
-    const double extent = std::max(1.15 * c_um, 1.05 * after_drop_radius_um[s]);
+    const double extent = std::max(1.15 * c_um, 1.05 * extents[s].after_drop_radius);
     std::string title = name + (has_drop ? " orbit after the drop" : " orbit");
     if (contact)
       title += ", clearance " + std::to_string(static_cast<long>(std::lround(c_um))) + " µm";
@@ -403,9 +430,12 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
 
 }  // namespace
 
-void writeFigureScript(std::ostream& out, const ResultsInfo& info,
+void writeFigureScript(std::ostream& out, const ResultsInfo& info, const Trajectory& trajectory,
                        const std::string& data_file_name) {
-  writeScript(out, info, data_file_name, std::vector<double>(info.station_names.size(), 0.0));
+  std::vector<OrbitExtents> extents;
+  for (std::size_t s = 0; s < info.station_names.size(); ++s)
+    extents.push_back(orbitExtents(trajectory, s, info.drop_time_s));
+  writeScript(out, info, data_file_name, extents);
 }
 
 
@@ -449,11 +479,8 @@ FigureFiles drawDropFigures(const std::string& results_dir) {
   {
     std::ofstream data(files.data);
     writeFigureData(data, info, trajectory);
-    std::vector<double> radius(info.station_names.size());
-    for (std::size_t s = 0; s < radius.size(); ++s)
-      radius[s] = maxAfterDropRadius_um(trajectory, s, info.drop_time_s);
     std::ofstream script(files.script);
-    writeScript(script, info, kDataName, radius);
+    writeFigureScript(script, info, trajectory, kDataName);
     if (!data || !script) throw FigureError("cannot write into '" + results_dir + "'");
   }
 

@@ -1,5 +1,6 @@
 #include "rotordrop/analysis/RunSummary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -150,9 +151,17 @@ std::string describeKeyParameters(const ModelDescription& model) {
     separator = "; ";
     break;
   }
-  for (const auto& f : model.failures) {
-    text << separator << format("fail at %.3g s:", f.time_s);
-    for (const auto& e : f.elements) text << ' ' << e;
+  // Failures grouped by time (a case file often adds its own event at the
+  // base model's failure time).
+  std::vector<double> times;
+  for (const auto& f : model.failures)
+    if (std::find(times.begin(), times.end(), f.time_s) == times.end()) times.push_back(f.time_s);
+  std::sort(times.begin(), times.end());
+  for (const double time : times) {
+    text << separator << format("fail at %.3g s:", time);
+    for (const auto& f : model.failures)
+      if (f.time_s == time)
+        for (const auto& e : f.elements) text << ' ' << e;
     separator = "; ";
   }
   return text.str();
@@ -169,20 +178,30 @@ std::string contactVerdict(const ContactMetrics& contact) {
     return line.str();
   }
   // What it does window by window (before-drop windows without contact are
-  // not news, so they are left out).
+  // not news, so they are left out), with how much of the window it touches
+  // and how far from the bottom: what tells a rest from a swing or a bounce.
   const char* separator = "";
   for (const auto& w : contact.windows) {
     if (w.whirl.motion == ContactMotion::NoContact && w.window.label == "before drop") continue;
-    line << separator << describe(w.whirl.motion);
+    line << separator << format("%.3g-%.3g s ", w.window.start_s, w.window.end_s)
+         << describe(w.whirl.motion);
     if (w.whirl.motion == ContactMotion::ForwardWhirl ||
         w.whirl.motion == ContactMotion::BackwardWhirl)
       line << format(" at %.0f Hz", std::abs(w.whirl.whirl_frequency_Hz));
-    line << format(" in %s [%.3g, %.3g] s", w.window.label.c_str(), w.window.start_s,
-                   w.window.end_s);
-    separator = ", then ";
+    if (w.whirl.motion != ContactMotion::NoContact) {
+      const double percent = w.whirl.contact_fraction * 100;
+      line << (percent < 1 ? std::string(" (in contact < 1 %")
+                           : format(" (in contact %.0f %%", percent));
+      if (!std::isnan(w.whirl.max_contact_angle_from_bottom_rad))
+        line << format(", up to %.0f deg from the bottom",
+                       w.whirl.max_contact_angle_from_bottom_rad * 180 / kPi);
+      line << ')';
+    }
+    separator = ", ";
   }
-  line << format("; first contact %.1f ms, %d impacts, peak %.1f kN, peak penetration %.1f um",
+  line << format("; first contact %.1f ms, %d %s, peak %.1f kN, peak penetration %.1f um",
                  contact.first_contact_time_s * 1e3, contact.impact_count,
+                 contact.impact_count == 1 ? "impact" : "impacts",
                  contact.peak_normal_force_N * 1e-3, contact.peak_penetration_m * 1e6);
   if (!std::isnan(contact.race_final_spin_rad_s))
     line << format(", race at %.0f rpm", contact.race_final_spin_rad_s * kRpmPerRadPerS);
@@ -245,6 +264,8 @@ void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
         .member("mean_normal_force_in_contact_N", c.mean_normal_force_in_contact_N)
         .member("peak_penetration_m", c.peak_penetration_m)
         .member("contact_fraction", c.contact_fraction)
+        .member("last_impact_time_s", c.last_impact_time_s)
+        .member("settled_since_s", c.settled_since_s)
         .member("friction_energy_J", c.friction_energy_J)
         .member("race_peak_spin_rad_s", c.race_peak_spin_rad_s)
         .member("race_final_spin_rad_s", c.race_final_spin_rad_s)
@@ -286,6 +307,7 @@ void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
       json.member("max_radius_m", w.max_radius_m)
           .member("max_radius_over_clearance", w.max_radius_over_clearance)
           .member("max_relative_radius_over_clearance", w.max_relative_radius_over_clearance)
+          .member("rms_motion_m", w.rms_motion_m)
           .endObject();
     }
     json.endArray().endObject();

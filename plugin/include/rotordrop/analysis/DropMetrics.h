@@ -65,6 +65,12 @@ struct ContactMetrics {
   double mean_normal_force_in_contact_N = 0;  // mean over contact samples
   double peak_penetration_m = 0;  // max penetration (< 0: smallest gap)
   double contact_fraction = 0;    // fraction of all samples in contact
+  /// Start of the last contact episode (the last impact); NaN if never touched.
+  double last_impact_time_s = 0;
+  /// Start of the final contact episode if it lasts to the end of the run
+  /// (the shaft has stopped leaving the ring); NaN if the run ends open or
+  /// the contact never touched.
+  double settled_since_s = 0;
   /// Integral of -F_t * v_slip dt (trapezoid): the work friction took from the
   /// relative sliding (plus the tiny elastic energy left in the anchor).
   double friction_energy_J = 0;
@@ -84,6 +90,9 @@ struct StationWindowMetrics {
   double max_radius_m = 0;           // |r| from the housing centre line
   double max_radius_over_clearance = 0;  // NaN without a contact
   double max_relative_radius_over_clearance = 0;  // |r - r_ring| / c
+  /// RMS distance of the centre from its mean position in the window: how
+  /// much the station still moves (small = damped out).
+  double rms_motion_m = 0;
 };
 
 /// One rotor station.

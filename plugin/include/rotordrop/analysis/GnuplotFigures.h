@@ -45,8 +45,9 @@ std::string findExecutableOnPath(const std::string& program);
 
 /// The data file: one row per sample, in plot units (see its header).
 void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajectory& trajectory);
-/// The script that draws drop_figure.png and .svg from data_file_name.
-void writeFigureScript(std::ostream& out, const ResultsInfo& info,
+/// The script that draws drop_figure.png and .svg from data_file_name (the
+/// trajectory sizes the orbit panels).
+void writeFigureScript(std::ostream& out, const ResultsInfo& info, const Trajectory& trajectory,
                        const std::string& data_file_name);
 
 }  // namespace rotordrop
