@@ -1,0 +1,12 @@
+# Benchmark apps (not tests: nothing here asserts a speed).
+#   rotordrop_benchmark       every paper case in every engine/integrator, medians and ratios
+#   rotordrop_rhs_benchmark   Google Benchmark of one right-hand-side evaluation
+add_executable(rotordrop_benchmark PaperCasesBenchmark.cpp)
+target_link_libraries(rotordrop_benchmark PRIVATE rotordrop rotordrop_direct)
+target_compile_definitions(rotordrop_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_options(rotordrop_benchmark PRIVATE -Wall -Wextra)
+
+add_executable(rotordrop_rhs_benchmark RhsBenchmark.cpp)
+target_link_libraries(rotordrop_rhs_benchmark PRIVATE rotordrop_direct rotordrop_model benchmark::benchmark)
+target_compile_definitions(rotordrop_rhs_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_options(rotordrop_rhs_benchmark PRIVATE -Wall -Wextra)

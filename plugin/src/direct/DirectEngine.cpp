@@ -78,8 +78,11 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
   const long long progress_every = std::max<long long>(1, output_count / 100);
 
   while (true) {
-    const double t_output = next_output < output_count ? outputTime(next_output) : end;
+    double t_output = next_output < output_count ? outputTime(next_output) : end;
     const double t_event = next_event < events.size() ? events[next_event].time_s : end;
+    // An output time that equals an event time up to rounding is that time,
+    // so the sample is the state just before the event (not just after).
+    if (std::abs(t_output - t_event) <= 1e-13 * std::max(1.0, std::abs(t_event))) t_output = t_event;
     const double t_stop = std::min({t_output, t_event, end});
     integrator.advanceTo(rhs, t, y, t_stop);
     t = t_stop;

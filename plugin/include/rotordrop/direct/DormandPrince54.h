@@ -50,6 +50,12 @@ class DormandPrince54 {
   /// Integrates from t to t_end adaptively; t == t_end on return.
   template <class System>
   void advanceTo(System& f, double& t, Eigen::VectorXd& y, double t_end) {
+    // A sliver left by rounding of two stop times that are equal in exact
+    // arithmetic (e.g. 50000 * 2e-6 and 0.1) is not a step.
+    if (t_end - t <= 1e-13 * std::max(1.0, std::abs(t_end))) {
+      t = std::max(t, t_end);
+      return;
+    }
     while (t < t_end) {
       if (!fsal_valid_) {
         f(t, y, k1_);

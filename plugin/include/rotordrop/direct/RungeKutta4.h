@@ -1,6 +1,7 @@
 #pragma once
 // The paper's integrator: classical fixed-step fourth-order Runge-Kutta.
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,7 +46,12 @@ class RungeKutta4 {
   template <class System>
   void advanceTo(System& f, double& t, Eigen::VectorXd& y, double t_end) {
     const double span = t_end - t;
-    if (!(span > 0)) return;
+    // A sliver left by rounding of two stop times that are equal in exact
+    // arithmetic (e.g. 50000 * 2e-6 and 0.1) is not a step.
+    if (!(span > 1e-13 * std::max(1.0, std::abs(t_end)))) {
+      t = std::max(t, t_end);
+      return;
+    }
     // 1e-9 guards against 0.1/1e-5 = 10000.000000000002 producing an extra step.
     const long long count = std::max<long long>(1, static_cast<long long>(std::ceil(span / step_s_ - 1e-9)));
     const double t0 = t, h = span / static_cast<double>(count);
