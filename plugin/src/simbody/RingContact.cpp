@@ -11,10 +11,6 @@ using namespace SimTK;
 
 namespace {
 
-// The anchor deflection is stored in micrometres: Simbody's error control
-// treats a change of 1 in a z as significant, and a metre-scaled bristle
-// would be resolved to no better than the integrator accuracy in metres.
-constexpr double kAnchorUnit_m = 1e-6;
 
 class RingContactImplementation : public FailableForceImplementation {
  public:
@@ -31,8 +27,17 @@ class RingContactImplementation : public FailableForceImplementation {
     double sliding_rate_1_s = 0;
   };
 
+  // The anchor deflection is stored in units of the radial clearance.
+  // Simbody's error control treats a change of 1 in a z as significant, so
+  // this resolves the anchor on the same scale as the lateral positions (the
+  // model sets the system length scale to the smallest clearance): finer
+  // would force tiny steps on a state that only sets the friction force
+  // (measured: 30 % more force evaluations in a drop with micrometres), and
+  // metres would leave it unresolved.
+  double anchorUnit_m() const { return properties_.radial_clearance_m; }
+
   double anchorDeflection(const State& state) const {
-    return state.getZ(subsystemIndex())[z_index_] * kAnchorUnit_m;
+    return state.getZ(subsystemIndex())[z_index_] * anchorUnit_m();
   }
   double slidingState(const State& state) const {
     return state.getZ(subsystemIndex())[z_index_ + 1];
@@ -123,7 +128,7 @@ class RingContactImplementation : public FailableForceImplementation {
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
     const Evaluation e = evaluate(state);
     Vector& zdot = state.updZDot(subsystemIndex());
-    zdot[z_index_] = e.anchor_rate_m_s / kAnchorUnit_m;
+    zdot[z_index_] = e.anchor_rate_m_s / anchorUnit_m();
     zdot[z_index_ + 1] = e.sliding_rate_1_s;
     const auto& r = e.report;
     if (r.normal_force_N == 0 && r.friction_force_N == 0) return;

@@ -26,8 +26,9 @@ namespace rotordrop {
 ///     sigma_dot = ([|f| > L] - sigma)/tau;
 ///   stribeck: Ft = -N tanh(4 v/v_st) (mu_d + (mu_s - mu_d) exp(-(v/v_st)^2));
 ///   none: Ft = 0.
-/// The element owns two Z states (s in micrometres, so that the integrator's
-/// unit-scaled error control resolves it, and sigma). See docs/theory.md.
+/// The element owns two Z states (s in units of the clearance, so that the
+/// integrator's unit-scaled error control resolves it like a lateral position,
+/// and sigma). See docs/theory.md.
 class RingContact : public FailableForce {
  public:
   struct Properties {
