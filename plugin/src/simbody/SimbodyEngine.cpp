@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "rotordrop/simbody/SimbodyRotorModel.h"
@@ -12,6 +13,12 @@ using namespace SimTK;
 
 namespace {
 
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 struct ConfiguredIntegrator {
   std::unique_ptr<Integrator> integrator;
   std::string description;
@@ -19,8 +26,8 @@ struct ConfiguredIntegrator {
 
 ConfiguredIntegrator makeIntegrator(MultibodySystem& system, const SimulationSettings& settings) {
   ConfiguredIntegrator made;
-  const std::string step = std::to_string(settings.fixed_step_s) + " s";
-  const std::string accuracy = std::to_string(settings.accuracy);
+  const std::string step = formatNumber(settings.fixed_step_s) + " s";
+  const std::string accuracy = formatNumber(settings.accuracy);
   switch (settings.integrator) {
     case IntegratorKind::RungeKutta3Fixed:
       made.integrator = std::make_unique<RungeKutta3Integrator>(system);
