@@ -97,6 +97,32 @@ TEST_P(DirectBothIntegrators, FailureAndPerturbationLandExactly) {
   EXPECT_NEAR(tr.samples.back().stations[0].y_m, dy, 1e-18);
 }
 
+// 50000 * 2e-6 is not 0.1 in floating point: an output grid that meets a
+// failure time only up to rounding must neither leave a 1e-17 s step (which
+// made the adaptive integrator report a step-size underflow) nor sample the
+// state after the failure at the failure time.
+TEST_P(DirectBothIntegrators, OutputGridMeetingAFailureTimeUpToRounding) {
+  const double mass = 10, k = 1e6;
+  ModelDescription m;
+  m.stations = {station("S", mass, 0.1)};
+  m.magnetic_bearings = {magnet("amb", "S", k, 2 * std::sqrt(k * mass))};  // critically damped: at rest by 0.1 s
+  FailureEvent f;
+  f.time_s = 0.1;
+  f.elements = {"amb"};
+  m.failures = {f};
+  m.simulation = settings(GetParam(), 0.10002, 2e-6, 1e-8);
+  Trajectory tr;
+  ASSERT_NO_THROW(tr = simulateDirect(m));
+  ASSERT_EQ(tr.samples.size(), 50011u);
+  // Just after the failure the station falls freely: x'' = g. Before it, the
+  // spring held it near its sag, so x'' was small. Check the second
+  // difference on both sides of the sample at 0.1 s.
+  const auto x = [&](std::size_t i) { return tr.samples[i].stations[0].x_m; };
+  const double h = 2e-6;
+  EXPECT_NEAR((x(50010) - 2 * x(50009) + x(50008)) / (h * h), 9.81, 1e-3);
+  EXPECT_LT(std::abs((x(49999) - 2 * x(49998) + x(49997)) / (h * h)), 0.1);
+}
+
 // Jeffcott rotor: geometric-centre whirl amplitude of an unbalanced disc at
 // constant spin w on an isotropic spring-damper, e w^2 / |w_n^2 - w^2 + i c w / m|.
 // The huge polar inertia keeps the spin constant; no gravity.

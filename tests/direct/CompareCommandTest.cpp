@@ -1,0 +1,67 @@
+// `rotordrop compare` end to end: it passes on a paper case, and its exit
+// code turns non-zero when a deterministic quantity exceeds the printed
+// tolerance (forced here by an absurdly tight contact-time tolerance).
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+CommandResult runCommand(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+// Case B up to 0.112 s: the drop and the first impacts, about a second per engine.
+const std::string kCase = std::string(ROTORDROP_MODELS_DIR) + "/cases/B_journal_lost_Kb1e7_Cb200.xml";
+const std::string kShort = " --set simulation.end_time=0.112 --windows 0:0.006,0.006:0.012";
+
+TEST(CompareCommand, PassesOnAPaperCaseAndWritesTheReport) {
+  ASSERT_TRUE(std::filesystem::exists(ROTORDROP_APP)) << "build rotordrop_app first: " << ROTORDROP_APP;
+  const std::string out = std::string(ROTORDROP_BINARY_DIR) + "/test_compare_output";
+  std::filesystem::remove_all(out);
+  const CommandResult r = runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + kShort + " --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("PASS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("contact1 first contact time"), std::string::npos);
+  EXPECT_NE(r.output.find("simbody / direct: wall time"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out + "/compare.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/simbody.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/direct.csv"));
+}
+
+TEST(CompareCommand, ExitsNonZeroWhenADeterministicQuantityDiffers) {
+  ASSERT_TRUE(std::filesystem::exists(ROTORDROP_APP)) << "build rotordrop_app first: " << ROTORDROP_APP;
+  // The engines agree on the first contact time to ~1e-12 s; 1e-16 s cannot hold.
+  const CommandResult r =
+      runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + kShort + " --tol-contact-time 1e-16 --json");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("\"passed\": false"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"verdict\": \"DIFFERS\""), std::string::npos) << r.output;
+}
+
+TEST(CompareCommand, RejectsBadUsage) {
+  ASSERT_TRUE(std::filesystem::exists(ROTORDROP_APP));
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare").exit_code, 2);
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --windows 0.2:0.1").exit_code, 2);
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --bogus").exit_code, 2);
+}
+
+}  // namespace
