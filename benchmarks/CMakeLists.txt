@@ -1,6 +1,7 @@
 # Benchmark apps (not tests: nothing here asserts a speed).
 #   rotordrop_benchmark       every paper case in every engine/integrator, medians and ratios
 #   rotordrop_rhs_benchmark   Google Benchmark of one right-hand-side evaluation
+#   rotordrop_sensitivity     the perturbation study of docs/sensitivity.md
 add_executable(rotordrop_benchmark PaperCasesBenchmark.cpp)
 target_link_libraries(rotordrop_benchmark PRIVATE rotordrop rotordrop_direct)
 target_compile_definitions(rotordrop_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
@@ -10,3 +11,9 @@ add_executable(rotordrop_rhs_benchmark RhsBenchmark.cpp)
 target_link_libraries(rotordrop_rhs_benchmark PRIVATE rotordrop_direct rotordrop_model benchmark::benchmark)
 target_compile_definitions(rotordrop_rhs_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(rotordrop_rhs_benchmark PRIVATE -Wall -Wextra)
+
+# The perturbation study of docs/sensitivity.md (direct formulation only).
+add_executable(rotordrop_sensitivity SensitivityStudy.cpp)
+target_link_libraries(rotordrop_sensitivity PRIVATE rotordrop_direct rotordrop_model)
+target_compile_definitions(rotordrop_sensitivity PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_options(rotordrop_sensitivity PRIVATE -Wall -Wextra)
