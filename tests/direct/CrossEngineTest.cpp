@@ -80,6 +80,61 @@ TEST(CrossEngine, PaperCasesAgreeUpToAndAtTheFirstImpact) {
   EXPECT_EQ(cases_with_impact, 4) << "cases B-E drop onto the races, case A does not";
 }
 
+// The other contact options, which the paper cases do not use: Hertz and
+// Hunt-Crossley normal laws, Stribeck and no friction. Case B with every
+// contact switched, up to 15 ms after the drop: the first impacts agree as for
+// the paper's law, and so does the race spin the friction law produces.
+TEST(CrossEngine, OtherContactLawsAgreeAtTheFirstImpact) {
+  struct Option {
+    NormalForceLaw law;
+    FrictionLaw friction;
+    const char* name;
+  };
+  const Option options[] = {{NormalForceLaw::HertzViscous, FrictionLaw::Stribeck, "hertz + stribeck"},
+                            {NormalForceLaw::HertzHuntCrossley, FrictionLaw::ElasticStickSlip, "hunt-crossley + stick-slip"},
+                            {NormalForceLaw::LinearSpringDamper, FrictionLaw::None, "linear + none"}};
+  for (const Option& option : options) {
+    SCOPED_TRACE(option.name);
+    ModelDescription m = readModelFile(std::string(ROTORDROP_MODELS_DIR) + "/cases/B_journal_lost_Kb1e7_Cb200.xml",
+                                       {{"simulation.accuracy", "1e-8"},
+                                        {"simulation.output_interval", "1e-5"},
+                                        {"simulation.end_time", "0.115"}});
+    for (auto& c : m.ring_contacts) {
+      c.normal_law = option.law;
+      c.friction_law = option.friction;
+      if (option.law != NormalForceLaw::LinearSpringDamper) {
+        c.hertz_exponent = 1.5;
+        c.contact_stiffness = 5e8 / std::sqrt(5e-6);  // the linear law's force at 5 um
+        c.hunt_crossley_damping_s_m = 0.2;
+      }
+    }
+    const Trajectory simbody = simulateWithSimbody(m);
+    m.simulation.integrator = IntegratorKind::DormandPrinceAdaptive;
+    const Trajectory direct_run = simulateDirect(m);
+    ASSERT_EQ(simbody.samples.size(), direct_run.samples.size());
+    for (std::size_t j = 0; j < m.ring_contacts.size(); ++j) {
+      SCOPED_TRACE(m.ring_contacts[j].name);
+      const double ts = direct::firstContactTime(simbody, j), td = direct::firstContactTime(direct_run, j);
+      ASSERT_FALSE(std::isnan(ts) || std::isnan(td));
+      EXPECT_NEAR(ts, td, 1e-6);
+      const double ps = direct::firstImpactPeak(simbody, j, 1.0).peak_force_N;
+      const double pd = direct::firstImpactPeak(direct_run, j, 1.0).peak_force_N;
+      EXPECT_GT(pd, 100.0);
+      EXPECT_NEAR(ps, pd, 0.005 * pd);
+    }
+    for (std::size_t k = 0; k < m.races.size(); ++k) {
+      const double ws = simbody.samples.back().races[k].spin_rad_s, wd = direct_run.samples.back().races[k].spin_rad_s;
+      if (option.friction == FrictionLaw::None) {
+        EXPECT_NEAR(wd, 0.0, 1e-6);  // nothing spins a race without friction (drag only brakes)
+        EXPECT_NEAR(ws, 0.0, 1e-6);
+      } else {
+        EXPECT_GT(wd, 1.0);  // the friction did spin the race up
+        EXPECT_NEAR(ws, wd, 0.005 * wd);
+      }
+    }
+  }
+}
+
 // The paper rig with every damping, friction and unbalance removed and the
 // AMBs failed from the start bounces repeatedly; both engines conserve
 // energy over 50 ms to 1e-6 of g c sum(m), and they agree with each other.
