@@ -72,6 +72,9 @@ TEST(DropMetrics, ImpactsFirstContactPeakAndMeanForce) {
   // (4 * 10 + 80 + 10 * 20 + 2 * 5) kN over 17 contact samples.
   EXPECT_NEAR(aux1.mean_normal_force_in_contact_N, 330e3 / 17, 1e-6);
   EXPECT_NEAR(aux1.contact_fraction, 17.0 / 301.0, 1e-12);
+  // Episode peaks 80, 20 and 5 kN: the median is 20 kN.
+  EXPECT_DOUBLE_EQ(aux1.median_impact_peak_N, 20e3);
+  EXPECT_DOUBLE_EQ(aux1.first_impact_peak_N, 80e3);
   EXPECT_NEAR(aux1.last_impact_time_s, 0.250, 1e-12);
   EXPECT_TRUE(std::isnan(aux1.settled_since_s));  // open at the end of the run
   // -F_t v = 200 W on 10 samples: 9 full intervals + 2 half intervals.
@@ -151,6 +154,7 @@ TEST(DropMetrics, SettledSinceTheLastImpactWhenContactLastsToTheEnd) {
   EXPECT_EQ(aux1.impact_count, 2);
   EXPECT_NEAR(aux1.last_impact_time_s, 0.180, 1e-12);
   EXPECT_NEAR(aux1.settled_since_s, 0.180, 1e-12);
+  EXPECT_DOUBLE_EQ(aux1.median_impact_peak_N, 200);  // two episodes of 200 N
 }
 
 TEST(DropMetrics, RmsMotionMeasuresWhatIsLeftOfTheOrbit) {

@@ -131,6 +131,21 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
   if (samples.back().contacts[index].normal_force_N > threshold)
     metrics.settled_since_s = metrics.last_impact_time_s;
   metrics.impact_count = countContactEpisodes(forces, threshold);
+  std::vector<double> episode_peaks;
+  bool in_episode = false;
+  for (const double force : forces) {
+    const bool now = force > threshold;
+    if (now && !in_episode) episode_peaks.push_back(force);
+    if (now) episode_peaks.back() = std::max(episode_peaks.back(), force);
+    in_episode = now;
+  }
+  if (!episode_peaks.empty()) {
+    metrics.first_impact_peak_N = episode_peaks.front();
+    std::sort(episode_peaks.begin(), episode_peaks.end());
+    const std::size_t n = episode_peaks.size();
+    metrics.median_impact_peak_N =
+        n % 2 ? episode_peaks[n / 2] : 0.5 * (episode_peaks[n / 2 - 1] + episode_peaks[n / 2]);
+  }
   metrics.contact_fraction =
       static_cast<double>(contact_samples) / static_cast<double>(samples.size());
   metrics.mean_normal_force_in_contact_N =

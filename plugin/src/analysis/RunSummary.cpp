@@ -262,6 +262,8 @@ void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
         .member("peak_normal_force_N", c.peak_normal_force_N)
         .member("peak_normal_force_time_s", c.peak_normal_force_time_s)
         .member("mean_normal_force_in_contact_N", c.mean_normal_force_in_contact_N)
+        .member("median_impact_peak_N", c.median_impact_peak_N)
+        .member("first_impact_peak_N", c.first_impact_peak_N)
         .member("peak_penetration_m", c.peak_penetration_m)
         .member("contact_fraction", c.contact_fraction)
         .member("last_impact_time_s", c.last_impact_time_s)

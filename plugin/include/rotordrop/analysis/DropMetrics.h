@@ -63,6 +63,11 @@ struct ContactMetrics {
   double peak_normal_force_N = 0;
   double peak_normal_force_time_s = 0;  // NaN if never touched
   double mean_normal_force_in_contact_N = 0;  // mean over contact samples
+  /// Median over the contact episodes of each episode's peak force: "how
+  /// hard a typical impact is" (0 if never touched).
+  double median_impact_peak_N = 0;
+  /// Peak force of the first contact episode (0 if never touched).
+  double first_impact_peak_N = 0;
   double peak_penetration_m = 0;  // max penetration (< 0: smallest gap)
   double contact_fraction = 0;    // fraction of all samples in contact
   /// Start of the last contact episode (the last impact); NaN if never touched.
