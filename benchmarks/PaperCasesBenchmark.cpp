@@ -82,11 +82,17 @@ int main(int argc, char** argv) {
   for (const auto& file : files) {
     const ModelDescription base = readModelFile(file);
     const std::string name = std::filesystem::path(file).stem().string();
-    ModelDescription simbody = base, rk4 = base, dp = base;
+    ModelDescription simbody = base, rk4 = base, dp = base, merson_fixed = base, rk3_fixed = base, cpodes = base;
     simbody.simulation.integrator = IntegratorKind::RungeKuttaMersonAdaptive;  // accuracy 1e-6 from the model
+    merson_fixed.simulation.integrator = IntegratorKind::RungeKuttaMersonFixed;  // h = 1e-5 s
+    rk3_fixed.simulation.integrator = IntegratorKind::RungeKutta3Fixed;          // h = 1e-5 s
+    cpodes.simulation.integrator = IntegratorKind::CPodes;                       // accuracy 1e-6
     rk4.simulation.integrator = IntegratorKind::RungeKutta4Fixed;             // h = 1e-5 s from the model
     dp.simulation.integrator = IntegratorKind::DormandPrinceAdaptive;         // accuracy 1e-6
     const Timing ts = engineRun(simbody, true, simbody_repeats);
+    const Timing ts_merson = engineRun(merson_fixed, true, simbody_repeats);
+    const Timing ts_rk3 = engineRun(rk3_fixed, true, simbody_repeats);
+    const Timing ts_cpodes = engineRun(cpodes, true, simbody_repeats);
     const Timing tr = engineRun(rk4, false, repeats);
     const Timing td = engineRun(dp, false, repeats);
     benchmarks::MinimalPaperRig minimal(base);
@@ -99,12 +105,17 @@ int main(int argc, char** argv) {
       std::printf("%-34s %-28s %10.4f %10lld %13.6e\n", name.c_str(), what, t.median_s, t.rhs, t.final_x_m);
     };
     row("simbody rk-merson 1e-6", ts);
+    row("simbody rk-merson h=1e-5", ts_merson);
+    row("simbody rk3 h=1e-5", ts_rk3);
+    row("simbody cpodes 1e-6", ts_cpodes);
     row("direct dormand-prince 1e-6", td);
     row("direct rk4 h=1e-5", tr);
     row("minimal loop rk4 h=1e-5", tm);
-    std::printf("%-34s ratios: simbody/direct-dp %.1f (rhs %.2f), simbody/direct-rk4 %.1f, direct-rk4/minimal %.2f\n\n",
+    std::printf("%-34s ratios: simbody-merson/direct-dp %.1f (rhs %.2f), simbody-merson-fixed/direct-rk4 %.1f "
+                "(rhs %.2f), direct-rk4/minimal %.2f\n\n",
                 name.c_str(), ts.median_s / td.median_s, static_cast<double>(ts.rhs) / static_cast<double>(td.rhs),
-                ts.median_s / tr.median_s, tr.median_s / tm.median_s);
+                ts_merson.median_s / tr.median_s, static_cast<double>(ts_merson.rhs) / static_cast<double>(tr.rhs),
+                tr.median_s / tm.median_s);
   }
   return 0;
 }
