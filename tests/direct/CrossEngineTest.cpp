@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,27 @@ TEST(CrossEngine, PaperCasesAgreeUpToAndAtTheFirstImpact) {
     }
   }
   EXPECT_EQ(cases_with_impact, 4) << "cases B-E drop onto the races, case A does not";
+}
+
+// `rotordrop run --engine simbody|direct` writes the same columns: both
+// trajectories name the same bodies and contacts, in model order, and their
+// CSV headers are identical.
+TEST(CrossEngine, TrajectoriesHaveTheSameColumns) {
+  const ModelDescription m = readModelFile(std::string(ROTORDROP_MODELS_DIR) + "/cases/B_journal_lost_Kb1e7_Cb200.xml",
+                                           {{"simulation.end_time", "0.002"}});
+  const Trajectory a = simulateWithSimbody(m), b = simulateDirect(m);
+  EXPECT_EQ(a.station_names, b.station_names);
+  EXPECT_EQ(a.race_names, b.race_names);
+  EXPECT_EQ(a.contact_names, b.contact_names);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  EXPECT_EQ(a.samples.front().contacts.size(), b.samples.front().contacts.size());
+  std::ostringstream csv_a, csv_b;
+  writeTrajectoryCsv(a, csv_a);
+  writeTrajectoryCsv(b, csv_b);
+  const std::string header_a = csv_a.str().substr(0, csv_a.str().find('\n'));
+  const std::string header_b = csv_b.str().substr(0, csv_b.str().find('\n'));
+  EXPECT_EQ(header_a, header_b);
+  EXPECT_NE(header_a.find("contact1.slip_velocity"), std::string::npos) << header_a;
 }
 
 // The other contact options, which the paper cases do not use: Hertz and

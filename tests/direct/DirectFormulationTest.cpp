@@ -212,6 +212,37 @@ TEST(DirectFormulation, BouncingConservesEnergy) {
     }
 }
 
+// Race support drag: a race spinning in its critically damped support under
+// gravity. The support force never changes sign, so the integral of |F_s| is
+// m g T - m x'(T) = m g T once the race is at rest, and the drag
+// mu |F_s| R sgn(w) lowers the spin by mu m g R T / J, with R defaulting to
+// the ring radius (shaft radius + clearance of the contact the race forms).
+// The viscous part alone decays the spin as exp(-C_bt t / J).
+TEST(DirectFormulation, RaceSupportDragAndViscousTorque) {
+  const double race_mass = 2, race_inertia = 0.01, spin = 100, k = 1e7;
+  const double shaft_radius = 0.0635, clearance = 0.05;  // far from any contact
+  ModelDescription m;
+  m.stations = {station("S", 10, 0.1, shaft_radius)};
+  m.magnetic_bearings = {magnet("hold", "S", 1e9, 1e5)};  // keeps the station centred
+  m.races = {race("R", race_mass, race_inertia)};
+  m.races[0].initial_spin_rad_s = spin;
+  auto sup = support("sup", "R", k, 2 * std::sqrt(k * race_mass));  // critical damping
+  sup.drag_coefficient = 0.01;
+  m.race_supports = {sup};
+  m.ring_contacts = {contact("c", "S", "R", clearance, 5e8, 200, FrictionLaw::ElasticStickSlip)};
+  m.simulation = settings(IntegratorKind::DormandPrinceAdaptive, 0.5, 0.01, 1e-10);
+  const Trajectory drag = simulateDirect(m);
+  const double expected_loss = 0.01 * race_mass * 9.81 * (shaft_radius + clearance) * 0.5 / race_inertia;
+  EXPECT_NEAR(spin - drag.samples.back().races[0].spin_rad_s, expected_loss, 1e-6 * expected_loss);
+  for (const auto& s : drag.samples) EXPECT_LT(s.contacts[0].penetration_m, -0.9 * clearance);
+
+  m.race_supports[0].drag_coefficient = 0;
+  m.race_supports[0].torsional_damping_N_m_s_rad = 1e-3;
+  const Trajectory viscous = simulateDirect(m);
+  for (const auto& s : viscous.samples)
+    EXPECT_NEAR(s.races[0].spin_rad_s, spin * std::exp(-1e-3 * s.time_s / race_inertia), 1e-8 * spin);
+}
+
 // A fast shaft resting in a race slides on it: the race spins up at
 // mu_d N a_r / J_race with N the shaft's weight (full slip, sigma = 1). The
 // shaft is held laterally in y by a stiff film so the contact stays at the
