@@ -48,6 +48,18 @@ TEST_P(DirectBothIntegrators, FreeFallIsExact) {
   }
 }
 
+// An end time off the output grid is sampled too, after the last grid point.
+TEST_P(DirectBothIntegrators, EndTimeOffTheOutputGridIsSampled) {
+  ModelDescription m;
+  m.stations = {station("S", 2.0, 0.1)};
+  m.simulation = settings(GetParam(), 0.0505, 1e-3);
+  const Trajectory tr = simulateDirect(m);
+  ASSERT_EQ(tr.samples.size(), 52u);
+  EXPECT_NEAR(tr.samples[50].time_s, 0.05, 1e-15);
+  EXPECT_EQ(tr.samples[51].time_s, 0.0505);
+  EXPECT_NEAR(tr.samples[51].stations[0].x_m, 0.5 * 9.81 * 0.0505 * 0.0505, 1e-14);
+}
+
 // Undamped mass on a spring dropped from x = 0 under gravity:
 // x = x_s (1 - cos(w t)), x_s = m g / K, w = sqrt(K / m).
 TEST_P(DirectBothIntegrators, SpringMassPeriodAndSag) {
