@@ -128,6 +128,61 @@ TEST(PlotCommand, MissingGnuplotIsAClearErrorNotACrash) {
   EXPECT_GT(fileSize(dir + "/drop_figure.dat"), 0);
 }
 
+TEST(PlotCommand, FailingGnuplotIsReportedWithItsOutput) {
+  const std::string dir = freshFolder("gnuplot_fails");
+  writeResultsFolder(dir, true, true);
+  // A stand-in gnuplot that complains and fails.
+  const std::string bin = dir + "/fake_bin";
+  runShell("mkdir -p '" + bin + "' && printf '#!/bin/sh\\necho \"line 7: no such terminal\" >&2\\nexit 3\\n' > '" +
+           bin + "/gnuplot' && chmod +x '" + bin + "/gnuplot'");
+  const auto result = runShell("PATH='" + bin + ":/usr/bin:/bin' '" + ROTORDROP_APP + "' plot '" + dir + "'");
+  EXPECT_EQ(result.exit_status, 1) << result.output;
+  EXPECT_NE(result.output.find("gnuplot failed (exit status 3)"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("line 7: no such terminal"), std::string::npos) << result.output;
+}
+
+TEST(FigureData, ColumnsInPlotUnits) {
+  // One sample with known SI values: the data row must carry them in um, rpm
+  // and kN, in the columns the header names.
+  const auto model = syntheticModel();
+  const auto trajectory = makeTrajectory(model, 1e-3, 0.0, [](int, TrajectorySample& sample) {
+    sample.stations[0].x_m = 100e-6;
+    sample.stations[0].y_m = -20e-6;
+    sample.stations[0].spin_rad_s = 2 * kPi * 100;  // 6000 rpm
+    sample.races[1].spin_rad_s = 2 * kPi * 10;      // 600 rpm
+    sample.contacts[2].normal_force_N = 80e3;
+    sample.contacts[2].penetration_m = 160e-6;
+  });
+  std::ostringstream summary;
+  writeRunSummaryJson(summary, model, trajectory, computeDropMetrics(model, trajectory));
+  const std::string path = std::string(ROTORDROP_BINARY_DIR) + "/figure_data_test.json";
+  { std::ofstream(path) << summary.str(); }
+  const auto info = readResultsInfo(path);
+  std::remove(path.c_str());
+  std::ostringstream data;
+  writeFigureData(data, info, trajectory);
+  std::istringstream lines(data.str());
+  std::string header, comment, row;
+  std::getline(lines, comment);
+  std::getline(lines, header);
+  std::getline(lines, row);
+  EXPECT_NE(header.find("2 M1.x [um], 3 M1.y [um], 4 M1.spin [rpm]"), std::string::npos) << header;
+  EXPECT_NE(header.find("16 race3.spin [rpm]"), std::string::npos) << header;
+  EXPECT_NE(header.find("21 aux3.normal_force [kN], 22 aux3.penetration [um]"), std::string::npos)
+      << header;
+  std::istringstream values(row);
+  std::vector<double> columns;
+  for (double v; values >> v;) columns.push_back(v);
+  ASSERT_EQ(columns.size(), 22u) << row;
+  EXPECT_DOUBLE_EQ(columns[0], 0.0);
+  EXPECT_NEAR(columns[1], 100.0, 1e-9);
+  EXPECT_NEAR(columns[2], -20.0, 1e-9);
+  EXPECT_NEAR(columns[3], 6000.0, 1e-6);
+  EXPECT_NEAR(columns[15], 600.0, 1e-6);
+  EXPECT_NEAR(columns[20], 80.0, 1e-9);
+  EXPECT_NEAR(columns[21], 160.0, 1e-9);
+}
+
 TEST(PlotCommand, IncompleteFolderNamesTheMissingFile) {
   const std::string dir = freshFolder("incomplete");
   writeResultsFolder(dir, true, false);

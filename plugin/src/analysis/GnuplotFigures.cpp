@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -232,9 +231,8 @@ void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajector
 
 namespace {
 
-// Everything the script needs beyond ResultsInfo: the extent of each
-// after-drop orbit (to size its panel so that both the clearance circle and
-// the orbit fit).
+// The script proper; extents (one per station) size the orbit panels so that
+// the clearance circle and the whole orbit fit.
 void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& data_file_name,
                  const std::vector<OrbitExtents>& extents) {
   const Columns columns = columnsOf(info);
