@@ -17,6 +17,8 @@ function(rotordrop_test_suite name folder)
     ROTORDROP_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ROTORDROP_APP="$<TARGET_FILE:rotordrop_app>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The command-line tests of every suite run the rotordrop executable.
+  add_dependencies(${name} rotordrop_app)
   # NO_PRETTY_VALUES: parameter values are structs, whose byte dumps would be
   # unreadable test names.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
@@ -27,8 +29,5 @@ rotordrop_test_suite(test_simbody simbody rotordrop Eigen3::Eigen)
 rotordrop_test_suite(test_direct direct rotordrop_direct rotordrop)
 rotordrop_test_suite(test_analysis analysis rotordrop_analysis rotordrop)
 rotordrop_test_suite(test_app app)
-if(TARGET test_app)
-  add_dependencies(test_app rotordrop_app)
-endif()
 
 add_subdirectory(install)

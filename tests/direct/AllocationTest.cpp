@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "TestModels.h"
+#include "common/TestModels.h"
 #include "rotordrop/direct/DirectFormulation.h"
 #include "rotordrop/direct/DormandPrince54.h"
 #include "rotordrop/direct/RungeKutta4.h"
@@ -38,7 +38,7 @@ namespace rotordrop {
 namespace {
 
 TEST(DirectAllocation, RightHandSideAndStepsDoNotAllocate) {
-  ModelDescription m = testing::allElementsRig();
+  ModelDescription m = test::allElementsRig();
   direct::DirectFormulation f(m);
   Eigen::VectorXd y = f.initialState(), dydt(f.stateSize());
   // A state in contact everywhere, sliding, with bristles deflected, so that

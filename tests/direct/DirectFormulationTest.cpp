@@ -5,19 +5,19 @@
 
 #include <gtest/gtest.h>
 
-#include "TestModels.h"
+#include "common/TestModels.h"
 #include "rotordrop/direct/DirectEngine.h"
 #include "rotordrop/direct/DirectFormulation.h"
 
 namespace rotordrop {
 namespace {
 
-using testing::contact;
-using testing::magnet;
-using testing::race;
-using testing::settings;
-using testing::station;
-using testing::support;
+using test::contact;
+using test::magnet;
+using test::race;
+using test::settings;
+using test::station;
+using test::support;
 
 constexpr double kPi = 3.14159265358979323846;
 const IntegratorKind kBoth[] = {IntegratorKind::RungeKutta4Fixed, IntegratorKind::DormandPrinceAdaptive};

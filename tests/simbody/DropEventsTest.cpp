@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "TestModels.h"
+#include "common/TestModels.h"
 #include "rotordrop/simbody/MagneticBearing.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
 #include "rotordrop/simbody/SimbodyRotorModel.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "TestModels.h"
+#include "common/TestModels.h"
 #include "rotordrop/simbody/SimbodyRotorModel.h"
 
 namespace rotordrop {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <complex>
 
-#include "TestModels.h"
+#include "common/TestModels.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
 
 namespace rotordrop {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "TestModels.h"
+#include "common/TestModels.h"
 #include "rotordrop/simbody/SimbodyRotorModel.h"
 
 namespace rotordrop {
@@ -23,7 +23,7 @@ constexpr double kRaceInertia_kg_m2 = 0.01;
 // the only torque on the race is the contact friction's.
 ModelDescription shaftOnRace(double shaft_spin_rad_s, double shaft_inertia_kg_m2) {
   ModelDescription m;
-  m.stations = {test::station("shaft", kShaftMass_kg, shaft_inertia_kg_m2, shaft_spin_rad_s)};
+  m.stations = {test::station("shaft", kShaftMass_kg, shaft_inertia_kg_m2, 0.0635, shaft_spin_rad_s)};
   m.races = {test::race("race", 2, kRaceInertia_kg_m2)};
   m.race_supports = {test::support("support", "race", 1e7, 2000)};
   auto contact = test::contact("contact", "shaft", "race", kClearance_m);

@@ -1,10 +1,10 @@
 #pragma once
-// Hand-built ModelDescriptions for the direct formulation's unit tests, so
-// that they do not depend on the XML reader.
+// Models built in code for the engines' tests, so that each test states
+// exactly what it contains and none depends on the XML reader.
 
 #include "rotordrop/model/ModelDescription.h"
 
-namespace rotordrop::testing {
+namespace rotordrop::test {
 
 inline StationDescription station(const std::string& name, double mass_kg, double inertia_kg_m2,
                                   double shaft_radius_m = 0.03, double spin_rad_s = 0,
@@ -48,8 +48,9 @@ inline RaceSupportDescription support(const std::string& name, const std::string
 }
 
 inline RingContactDescription contact(const std::string& name, const std::string& station,
-                                      const std::string& race, double clearance_m, double kc,
-                                      double cc, FrictionLaw friction) {
+                                      const std::string& race, double clearance_m,
+                                      double kc = 5e8, double cc = 200,
+                                      FrictionLaw friction = FrictionLaw::ElasticStickSlip) {
   RingContactDescription c;
   c.name = name;
   c.station = station;
@@ -72,6 +73,48 @@ inline SimulationSettings settings(IntegratorKind kind, double end_s, double out
   s.accuracy = accuracy;
   s.fixed_step_s = step_s;
   return s;
+}
+
+/// The seed paper's rig (Table 1) with the geometry fixed as in
+/// models/paper_rig.xml, written out independently of the XML reader:
+/// stations M1 M2 M3, races race1 race3, AMBs amb1 amb3, journal bearing jb,
+/// shaft, supports aux1 aux3, contacts contact1 contact3 jb_bore.
+inline ModelDescription paperRig(double kb_N_m = 1e7, double cb_N_s_m = 1000) {
+  ModelDescription m;
+  m.title = "paper rig (test copy)";
+  const double spin = 22000 * 2 * 3.14159265358979323846 / 60;
+  m.stations = {station("M1", 14.9, 0.083, 0.0635, spin), station("M2", 14.9, 0.149, 0.0635, spin, 5.73e-7),
+                station("M3", 14.9, 0.083, 0.0635, spin)};
+  m.races = {race("race1", 2, 0.01), race("race3", 2, 0.01)};
+  FluidFilmBearingDescription jb;
+  jb.name = "jb";
+  jb.station = "M2";
+  jb.kxx_N_m = 2.17e9; jb.kxy_N_m = 2.31e6; jb.kyx_N_m = 13.86e6; jb.kyy_N_m = 2.17e9;
+  jb.cxx_N_s_m = 803e3; jb.cxy_N_s_m = 2276; jb.cyx_N_s_m = -210; jb.cyy_N_s_m = 803e3;
+  m.fluid_film_bearings = {jb};
+  m.magnetic_bearings = {magnet("amb1", "M1", 1.75e7, 1000), magnet("amb3", "M3", 1.75e7, 1000)};
+  ShaftCouplingDescription shaft;
+  shaft.name = "shaft";
+  shaft.stations = {"M1", "M2", "M3"};
+  shaft.bending_stiffness_N_m = 114e6;
+  shaft.bending_damping_N_s_m = 1646.9;
+  shaft.torsional_stiffness_N_m_rad = 1e6;
+  shaft.torsional_damping_N_m_s_rad = 15.56;
+  m.shaft_couplings = {shaft};
+  auto aux1 = support("aux1", "race1", kb_N_m, cb_N_s_m);
+  auto aux3 = support("aux3", "race3", kb_N_m, cb_N_s_m);
+  aux1.torsional_damping_N_m_s_rad = aux3.torsional_damping_N_m_s_rad = 1e-4;
+  aux1.drag_coefficient = aux3.drag_coefficient = 0.0015;
+  aux1.drag_radius_m = aux3.drag_radius_m = 0.0635 + 0.25e-3;  // the ring radius
+  m.race_supports = {aux1, aux3};
+  m.ring_contacts = {contact("contact1", "M1", "race1", 0.25e-3),
+                     contact("contact3", "M3", "race3", 0.25e-3),
+                     contact("jb_bore", "M2", "", 0.30e-3)};
+  FailureEvent drop;
+  drop.time_s = 0.1;
+  drop.elements = {"amb1", "amb3"};
+  m.failures = {drop};
+  return m;
 }
 
 /// A rig with every element kind the formulation knows: three stations on a
@@ -116,4 +159,4 @@ inline ModelDescription allElementsRig() {
   return m;
 }
 
-}  // namespace rotordrop::testing
+}  // namespace rotordrop::test
