@@ -648,8 +648,9 @@ def judge_claims(sim, base, probes):
          ", ".join("case {}: M1 and M3 up to {:.0f} µm apart ({:.1f} c)".format(
              k, r.end_mass_difference_m() * 1e6, r.end_mass_difference_m() / c_clear)
              for k, r in pert if r and r.ok) +
-         " — the \"randomness\" the paper reports is this sensitivity to the initial state, which the paper's "
-         "own round-off or time step would provide.")))
+         " — the \"randomness\" the paper reports is this sensitivity to the initial state. Any asymmetry "
+         "of the paper's own computation (round-off, integration error, an unbalance not exactly central) "
+         "would act the same way; which one it had, we cannot tell.")))
     return claims
 
 
