@@ -26,7 +26,8 @@ time and writes the results into a folder:
                   (on the shaft, along the spin direction), slip_velocity [m/s]
   summary.json    first contact, impacts, peak forces and penetration, whirl
                   per window, spins at the end, wall time and steps taken
-  figures         with --plot: drop.png, drop.svg and the gnuplot script
+  figures         with --plot: drop_figure.png, drop_figure.svg and the gnuplot
+                  script drop_figure.gp with its data drop_figure.dat
 A short summary with a verdict per bearing is printed to stdout. Nothing is
 written if the model is invalid; files appear only once complete.
 
