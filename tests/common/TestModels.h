@@ -117,44 +117,19 @@ inline ModelDescription paperRig(double kb_N_m = 1e7, double cb_N_s_m = 1000) {
   return m;
 }
 
-/// A rig with every element kind the formulation knows: three stations on a
-/// shaft coupling, AMBs at the ends, a fluid film in the middle, two races on
-/// supports with drag, stick-slip contacts at the ends and a Stribeck contact
-/// with the (fixed) journal bore. Numbers are of the paper's order.
+/// The paper rig with every element kind and option the formulations know
+/// made to act: the journal bearing fails with the AMBs, the journal bore is a
+/// Hertz contact with Stribeck friction, and the auxiliary clearances are
+/// smaller so that contacts close early.
 inline ModelDescription allElementsRig() {
-  ModelDescription m;
+  ModelDescription m = paperRig(1e7, 200);
   m.title = "all elements";
-  m.stations = {station("M1", 14.9, 0.083, 0.03, 2300), station("M2", 14.9, 0.149, 0.0635, 2300, 5.73e-7),
-                station("M3", 14.9, 0.083, 0.03, 2300)};
-  m.races = {race("R4", 2, 0.01), race("R5", 2, 0.01)};
-  FluidFilmBearingDescription film;
-  film.name = "jb";
-  film.station = "M2";
-  film.kxx_N_m = 2.17e9; film.kxy_N_m = 2.31e6; film.kyx_N_m = 13.86e6; film.kyy_N_m = 2.17e9;
-  film.cxx_N_s_m = 803e3; film.cxy_N_s_m = 2276; film.cyx_N_s_m = -210; film.cyy_N_s_m = 803e3;
-  m.fluid_film_bearings = {film};
-  m.magnetic_bearings = {magnet("amb1", "M1", 1.75e7, 1000), magnet("amb3", "M3", 1.75e7, 1000)};
-  ShaftCouplingDescription shaft;
-  shaft.name = "shaft";
-  shaft.stations = {"M1", "M2", "M3"};
-  shaft.bending_stiffness_N_m = 114e6;
-  shaft.bending_damping_N_s_m = 1646.9;
-  shaft.torsional_stiffness_N_m_rad = 1e6;
-  shaft.torsional_damping_N_m_s_rad = 15.56;
-  m.shaft_couplings = {shaft};
-  auto s4 = support("sup4", "R4", 1e7, 200), s5 = support("sup5", "R5", 1e7, 200);
-  s4.torsional_damping_N_m_s_rad = s5.torsional_damping_N_m_s_rad = 1e-4;
-  s4.drag_coefficient = s5.drag_coefficient = 0.0015;
-  m.race_supports = {s4, s5};
-  auto c2 = contact("c2", "M2", "", 2e-4, 5e8, 200, FrictionLaw::Stribeck);
-  c2.normal_law = NormalForceLaw::HertzViscous;
-  c2.hertz_exponent = 1.5;
-  m.ring_contacts = {contact("c1", "M1", "R4", 1e-4, 5e8, 200, FrictionLaw::ElasticStickSlip), c2,
-                     contact("c3", "M3", "R5", 1e-4, 5e8, 200, FrictionLaw::ElasticStickSlip)};
-  FailureEvent drop;
-  drop.time_s = 0.1;
-  drop.elements = {"amb1", "amb3", "jb"};
-  m.failures = {drop};
+  for (auto& c : m.ring_contacts) c.radial_clearance_m = c.race.empty() ? 2e-4 : 1e-4;
+  auto& bore = m.ring_contacts[2];
+  bore.normal_law = NormalForceLaw::HertzViscous;
+  bore.hertz_exponent = 1.5;
+  bore.friction_law = FrictionLaw::Stribeck;
+  m.failures.front().elements.push_back("jb");
   m.simulation = settings(IntegratorKind::RungeKutta4Fixed, 0.3, 1e-4);
   return m;
 }
