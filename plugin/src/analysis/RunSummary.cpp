@@ -17,24 +17,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRpmPerRadPerS = 60.0 / (2 * kPi);
 constexpr const char* kFormat = "rotordrop-summary-1";
 
-std::string normalLawName(NormalForceLaw law) {
-  switch (law) {
-    case NormalForceLaw::LinearSpringDamper: return "linear";
-    case NormalForceLaw::HertzHuntCrossley: return "hunt-crossley";
-    case NormalForceLaw::HertzViscous: return "hertz";
-  }
-  return "unknown";
-}
-
-std::string frictionLawName(FrictionLaw law) {
-  switch (law) {
-    case FrictionLaw::None: return "none";
-    case FrictionLaw::ElasticStickSlip: return "stick-slip";
-    case FrictionLaw::Stribeck: return "stribeck";
-  }
-  return "unknown";
-}
-
 // printf-style formatting into a std::string, for the human-readable lines.
 template <class... Args>
 std::string format(const char* pattern, Args... args) {
@@ -89,11 +71,11 @@ void writeModelBlock(JsonWriter& json, const ModelDescription& model, const Drop
         .member("race", c.race)
         .member("radial_clearance_m", c.radial_clearance_m)
         .member("shaft_radius_m", station >= 0 ? model.stations[station].shaft_radius_m : 0.0)
-        .member("normal_law", normalLawName(c.normal_law))
+        .member("normal_law", keyword(c.normal_law))
         .member("contact_stiffness", c.contact_stiffness)
         .member("hertz_exponent", c.hertz_exponent)
         .member("contact_damping_N_s_m", c.contact_damping_N_s_m)
-        .member("friction_law", frictionLawName(c.friction_law))
+        .member("friction_law", keyword(c.friction_law))
         .member("static_friction", c.static_friction)
         .member("kinetic_friction", c.kinetic_friction)
         .endObject();
@@ -143,7 +125,7 @@ std::string describeKeyParameters(const ModelDescription& model) {
   // The first race contact stands for the auxiliary bearings' contact law.
   for (const auto& c : model.ring_contacts) {
     if (c.race.empty()) continue;
-    text << separator << normalLawName(c.normal_law)
+    text << separator << keyword(c.normal_law)
          << format(" contact Kc = %.3g, c = %.0f um", c.contact_stiffness,
                    c.radial_clearance_m * 1e6);
     if (c.friction_law != FrictionLaw::None)

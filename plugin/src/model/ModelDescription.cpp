@@ -13,6 +13,36 @@ int indexByName(const Items& items, const std::string& name) {
 }
 }  // namespace
 
+const char* keyword(NormalForceLaw law) {
+  switch (law) {
+    case NormalForceLaw::LinearSpringDamper: return "linear";
+    case NormalForceLaw::HertzViscous: return "hertz";
+    case NormalForceLaw::HertzHuntCrossley: return "hunt-crossley";
+  }
+  throw std::invalid_argument("unknown NormalForceLaw value");
+}
+
+const char* keyword(FrictionLaw law) {
+  switch (law) {
+    case FrictionLaw::ElasticStickSlip: return "stick-slip";
+    case FrictionLaw::Stribeck: return "stribeck";
+    case FrictionLaw::None: return "none";
+  }
+  throw std::invalid_argument("unknown FrictionLaw value");
+}
+
+const char* keyword(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::RungeKuttaMersonAdaptive: return "rk-merson";
+    case IntegratorKind::RungeKutta3Fixed: return "rk3";
+    case IntegratorKind::RungeKuttaMersonFixed: return "rk-merson-fixed";
+    case IntegratorKind::CPodes: return "cpodes";
+    case IntegratorKind::RungeKutta4Fixed: return "rk4";
+    case IntegratorKind::DormandPrinceAdaptive: return "dormand-prince";
+  }
+  throw std::invalid_argument("unknown IntegratorKind value");
+}
+
 int ModelDescription::stationIndex(const std::string& name) const {
   return indexByName(stations, name);
 }

@@ -91,6 +91,14 @@ std::string kindPhrase(const AttributeSchema& attribute) {
   }
 }
 
+// The enum value of a keyword the schema has already accepted as a choice.
+template <class Enum, std::size_t N>
+Enum fromKeyword(const std::string& word, const Enum (&values)[N]) {
+  for (const Enum value : values)
+    if (word == keyword(value)) return value;
+  throw std::logic_error("schema choice '" + word + "' has no value in ModelDescription.h");
+}
+
 // ---------------------------------------------------------------------------
 // Pass 1: the flat list of elements.
 
@@ -658,9 +666,7 @@ class Converter {
         values.number("hunt_crossley_damping", Bound::NonNegative, "a Hunt-Crossley damping");
 
     const std::string law = values.choice("law");
-    if (law == "linear") contact.normal_law = NormalForceLaw::LinearSpringDamper;
-    else if (law == "hertz") contact.normal_law = NormalForceLaw::HertzViscous;
-    else contact.normal_law = NormalForceLaw::HertzHuntCrossley;
+    contact.normal_law = fromKeyword(law, kNormalForceLaws);
     if (values.has("exponent")) {
       const Quantity exponent = values.quantity("exponent");
       if (law == "linear" && exponent.value_si != 1.0)
@@ -686,12 +692,8 @@ class Converter {
                              values.quantity("hunt_crossley_damping").as_written + " but law is " +
                              law + "; expected it only with law=\"hunt-crossley\"");
 
-    const std::string friction = values.choice("friction");
-    if (friction == "none") {
-      contact.friction_law = FrictionLaw::None;
-    } else {
-      contact.friction_law =
-          friction == "stribeck" ? FrictionLaw::Stribeck : FrictionLaw::ElasticStickSlip;
+    contact.friction_law = fromKeyword(values.choice("friction"), kFrictionLaws);
+    if (contact.friction_law != FrictionLaw::None) {
       for (const char* coefficient : {"static_friction", "kinetic_friction"})
         if (!values.has(coefficient))
           throw values.error(coefficient, std::string("is missing attribute '") + coefficient +
@@ -774,15 +776,7 @@ class Converter {
                          "attribute 'output_interval' is " + values.quantity("output_interval").as_written +
                              ", longer than end_time " + values.quantity("end_time").as_written +
                              "; expected output_interval <= end_time");
-    const std::string integrator = values.choice("integrator");
-    static const std::map<std::string, IntegratorKind> kinds = {
-        {"rk-merson", IntegratorKind::RungeKuttaMersonAdaptive},
-        {"rk3", IntegratorKind::RungeKutta3Fixed},
-        {"rk-merson-fixed", IntegratorKind::RungeKuttaMersonFixed},
-        {"cpodes", IntegratorKind::CPodes},
-        {"rk4", IntegratorKind::RungeKutta4Fixed},
-        {"dormand-prince", IntegratorKind::DormandPrinceAdaptive}};
-    simulation.integrator = kinds.at(integrator);
+    simulation.integrator = fromKeyword(values.choice("integrator"), kIntegratorKinds);
     simulation.accuracy = values.number("accuracy", Bound::Positive, "an accuracy");
     simulation.fixed_step_s = values.number("step", Bound::Positive, "a step");
     simulation.source_line = values.line();

@@ -1,5 +1,7 @@
 #include "rotordrop/model/ModelSchema.h"
 
+#include "rotordrop/model/ModelDescription.h"
+
 namespace rotordrop {
 namespace {
 
@@ -32,6 +34,14 @@ AttributeSchema derived(std::string name, QuantityKind kind, std::string default
   attribute.default_note = std::move(default_note);
   attribute.doc = std::move(doc);
   return attribute;
+}
+
+// The keywords of an enum's values, the first being the default.
+template <class Enum, std::size_t N>
+std::vector<std::string> keywords(const Enum (&values)[N]) {
+  std::vector<std::string> words;
+  for (const Enum value : values) words.push_back(keyword(value));
+  return words;
 }
 
 AttributeSchema choice(std::string name, std::vector<std::string> choices, std::string doc) {
@@ -147,12 +157,12 @@ std::vector<ElementSchema> buildSchema() {
         required("clearance", K::Length, "radial clearance c, > 0"),
         required("stiffness", K::ContactStiffness, "Kc in N/m^n, > 0 (SI number, no suffix)"),
         optional("damping", K::Damping, "0", "Cc, >= 0 (laws linear and hertz)"),
-        choice("law", {"linear", "hertz", "hunt-crossley"}, "normal force law"),
+        choice("law", keywords(kNormalForceLaws), "normal force law"),
         derived("exponent", K::Dimensionless, "1 for linear, 1.5 otherwise",
                 "n of Kc d^n, >= 1; linear requires 1"),
         optional("hunt_crossley_damping", K::InverseVelocity, "0",
                  "alpha, >= 0 (law hunt-crossley only)"),
-        choice("friction", {"stick-slip", "stribeck", "none"}, "tangential friction law"),
+        choice("friction", keywords(kFrictionLaws), "tangential friction law"),
         derived("static_friction", K::Dimensionless, "required unless friction is none",
                 "mu_s, >= 0"),
         derived("kinetic_friction", K::Dimensionless, "required unless friction is none",
@@ -181,8 +191,7 @@ std::vector<ElementSchema> buildSchema() {
       {"simulation", false, true,
        {optional("end_time", K::Time, "0.3", "end of the simulation, > 0"),
         optional("output_interval", K::Time, "1e-4", "reporting interval, > 0 and <= end_time"),
-        choice("integrator",
-               {"rk-merson", "rk3", "rk-merson-fixed", "cpodes", "rk4", "dormand-prince"},
+        choice("integrator", keywords(kIntegratorKinds),
                "time integrator"),
         optional("accuracy", K::Dimensionless, "1e-6",
                  "relative accuracy of the adaptive integrators, > 0"),

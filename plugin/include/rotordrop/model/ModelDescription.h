@@ -162,6 +162,22 @@ struct SimulationSettings {
   int source_line = 0;
 };
 
+/// Every value of each choice, and its keyword in the XML format (the words
+/// docs/model-format.md lists), so that reading and reporting share one
+/// vocabulary.
+inline constexpr NormalForceLaw kNormalForceLaws[] = {
+    NormalForceLaw::LinearSpringDamper, NormalForceLaw::HertzViscous,
+    NormalForceLaw::HertzHuntCrossley};
+inline constexpr FrictionLaw kFrictionLaws[] = {FrictionLaw::ElasticStickSlip,
+                                                FrictionLaw::Stribeck, FrictionLaw::None};
+inline constexpr IntegratorKind kIntegratorKinds[] = {
+    IntegratorKind::RungeKuttaMersonAdaptive, IntegratorKind::RungeKutta3Fixed,
+    IntegratorKind::RungeKuttaMersonFixed,    IntegratorKind::CPodes,
+    IntegratorKind::RungeKutta4Fixed,         IntegratorKind::DormandPrinceAdaptive};
+const char* keyword(NormalForceLaw law);
+const char* keyword(FrictionLaw law);
+const char* keyword(IntegratorKind kind);
+
 /// A complete model. Names are unique across all elements.
 struct ModelDescription {
   std::string title;
