@@ -169,5 +169,18 @@ TEST_F(RingContactLaw, NoForceInTheGapAndNeverAPull) {
   EXPECT_EQ(report(NormalForceLaw::LinearSpringDamper, 1e-7, -10.0).normal_force_N, 0.0);
 }
 
+TEST(ForceElementLaw, ContactEnergyNeedsOnlyPositions) {
+  Bench bench(1);
+  RingContact::Properties p;
+  p.shaft_radius_m = 0.05;
+  p.radial_clearance_m = 1e-4;
+  p.contact_stiffness = 5e8;
+  RingContact contact(bench.forces, bench.bodies[0], Vec3(0), bench.matter.getGround(), Vec3(0), p);
+  State state = bench.system.realizeTopology();
+  bench.bodies[0].setQ(state, Vec3(0, 0, 1e-4 + 2e-6));
+  bench.system.realize(state, Stage::Position);
+  EXPECT_NEAR(contact.calcPotentialEnergyContribution(state), 0.5 * 5e8 * 4e-12, 1e-12);
+}
+
 }  // namespace
 }  // namespace rotordrop

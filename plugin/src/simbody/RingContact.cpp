@@ -141,10 +141,13 @@ class RingContactImplementation : public FailableForceImplementation {
                                 bodyForces);
   }
 
+  // Energies need only positions (Stage::Position), unlike evaluate().
   Real calcWorkingPotentialEnergy(const State& state) const override {
     const auto& p = properties_;
     Real energy = 0;
-    const double delta = evaluate(state).report.penetration_m;
+    const Vec2 offset = detail::lateral(shaft_.findStationLocationInGround(state, shaft_centre_) -
+                                        ring_.findStationLocationInGround(state, ring_centre_));
+    const double delta = offset.norm() - p.radial_clearance_m;
     if (delta > 0) {
       const double exponent =
           p.normal_law == NormalForceLaw::LinearSpringDamper ? 1.0 : p.hertz_exponent;
