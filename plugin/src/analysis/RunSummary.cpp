@@ -341,8 +341,10 @@ void printRunSummary(std::ostream& out, const ModelDescription& model,
       << format(": %.3g s simulated in %.2f s wall, %lld steps, %lld force evaluations\n", end,
                 stats.wall_time_s, stats.steps_taken, stats.rhs_evaluations);
   const auto& rotor = metrics.rotor;
-  out << format("  rotor spin %.0f rpm at the drop -> %.0f rpm at the end (loss %.0f rpm, %.2f %%)\n",
-                rotor.spin_at_drop_rad_s * kRpmPerRadPerS, rotor.final_spin_rad_s * kRpmPerRadPerS,
+  // Without failures the reference is the start (see RotorSpeedMetrics).
+  const char* reference = std::isnan(metrics.drop_time_s) ? "at the start" : "at the drop";
+  out << format("  rotor spin %.0f rpm %s -> %.0f rpm at the end (loss %.0f rpm, %.2f %%)\n",
+                rotor.spin_at_drop_rad_s * kRpmPerRadPerS, reference, rotor.final_spin_rad_s * kRpmPerRadPerS,
                 rotor.speed_loss_rad_s * kRpmPerRadPerS, rotor.speed_loss_fraction * 100);
   for (const auto& s : metrics.stations) {
     if (s.contact.empty()) continue;
