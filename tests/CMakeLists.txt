@@ -26,7 +26,7 @@ endfunction()
 
 rotordrop_test_suite(test_model model rotordrop_model)
 rotordrop_test_suite(test_simbody simbody rotordrop Eigen3::Eigen)
-rotordrop_test_suite(test_direct direct rotordrop_direct rotordrop)
+rotordrop_test_suite(test_direct direct rotordrop_direct rotordrop rotordrop_analysis)
 rotordrop_test_suite(test_analysis analysis rotordrop_analysis rotordrop)
 rotordrop_test_suite(test_app app)
 

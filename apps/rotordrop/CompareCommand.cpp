@@ -25,7 +25,7 @@
 #include "Command.h"
 #include "rotordrop/analysis/DropMetrics.h"
 #include "rotordrop/direct/DirectEngine.h"
-#include "rotordrop/direct/EngineComparison.h"
+#include "rotordrop/analysis/TrajectoryComparison.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
 #include "rotordrop/trajectory/JsonWriter.h"
@@ -248,8 +248,8 @@ class Comparison {
     settings.whirl.contact_force_threshold_N = options_.contact_threshold_N;
     const DropMetrics drop = computeDropMetrics(model_, trajectory, windows_, settings);
     for (std::size_t j = 0; j < model_.ring_contacts.size(); ++j) {
-      r.values.push_back(direct::firstContactTime(trajectory, j));
-      r.values.push_back(direct::firstImpactPeak(trajectory, j, options_.contact_threshold_N).peak_force_N);
+      r.values.push_back(firstContactTime(trajectory, j));
+      r.values.push_back(firstImpactPeak(trajectory, j, options_.contact_threshold_N).peak_force_N);
     }
     for (std::size_t w = 0; w < windows_.size(); ++w)
       for (std::size_t j = 0; j < model_.ring_contacts.size(); ++j) {
@@ -366,7 +366,7 @@ int run(const std::vector<std::string>& args) {
       const double t = r->values[2 * j];
       if (!std::isnan(t)) first_impact_s = std::min(first_impact_s, t);
     }
-  const std::vector<double> separation = direct::largestStationSeparation(ts, td, first_impact_s);
+  const std::vector<double> separation = largestStationSeparation(ts, td, first_impact_s);
   std::vector<double> station_clearance(model.stations.size(), kNaN);
   for (const auto& c : model.ring_contacts) {
     double& clearance = station_clearance[model.stationIndex(c.station)];

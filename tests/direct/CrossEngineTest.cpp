@@ -12,7 +12,7 @@
 
 #include "rotordrop/direct/DirectEngine.h"
 #include "rotordrop/direct/DirectFormulation.h"
-#include "rotordrop/direct/EngineComparison.h"
+#include "rotordrop/analysis/TrajectoryComparison.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
 #include "rotordrop/simbody/SimbodyRotorModel.h"
@@ -61,18 +61,18 @@ TEST(CrossEngine, PaperCasesAgreeUpToAndAtTheFirstImpact) {
     double first_impact = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < m.ring_contacts.size(); ++j) {
       SCOPED_TRACE(m.ring_contacts[j].name);
-      const double ts = direct::firstContactTime(simbody, j), td = direct::firstContactTime(direct_run, j);
+      const double ts = firstContactTime(simbody, j), td = firstContactTime(direct_run, j);
       EXPECT_EQ(std::isnan(ts), std::isnan(td));
       if (std::isnan(ts) || std::isnan(td)) continue;
       EXPECT_NEAR(ts, td, 1e-6);
       first_impact = std::min({first_impact, ts, td});
-      const auto ps = direct::firstImpactPeak(simbody, j, 1.0), pd = direct::firstImpactPeak(direct_run, j, 1.0);
+      const auto ps = firstImpactPeak(simbody, j, 1.0), pd = firstImpactPeak(direct_run, j, 1.0);
       EXPECT_GT(pd.peak_force_N, 100.0);  // a real impact, not a graze
       EXPECT_NEAR(ps.peak_force_N, pd.peak_force_N, 0.005 * pd.peak_force_N);
     }
     if (std::isfinite(first_impact)) ++cases_with_impact;
     const std::vector<double> clearance = stationClearances(m);
-    const std::vector<double> separation = direct::largestStationSeparation(simbody, direct_run, first_impact);
+    const std::vector<double> separation = largestStationSeparation(simbody, direct_run, first_impact);
     for (std::size_t i = 0; i < separation.size(); ++i) {
       if (std::isnan(clearance[i])) continue;
       EXPECT_LT(separation[i], 1e-6 * clearance[i]) << m.stations[i].name;
@@ -136,11 +136,11 @@ TEST(CrossEngine, OtherContactLawsAgreeAtTheFirstImpact) {
     ASSERT_EQ(simbody.samples.size(), direct_run.samples.size());
     for (std::size_t j = 0; j < m.ring_contacts.size(); ++j) {
       SCOPED_TRACE(m.ring_contacts[j].name);
-      const double ts = direct::firstContactTime(simbody, j), td = direct::firstContactTime(direct_run, j);
+      const double ts = firstContactTime(simbody, j), td = firstContactTime(direct_run, j);
       ASSERT_FALSE(std::isnan(ts) || std::isnan(td));
       EXPECT_NEAR(ts, td, 1e-6);
-      const double ps = direct::firstImpactPeak(simbody, j, 1.0).peak_force_N;
-      const double pd = direct::firstImpactPeak(direct_run, j, 1.0).peak_force_N;
+      const double ps = firstImpactPeak(simbody, j, 1.0).peak_force_N;
+      const double pd = firstImpactPeak(direct_run, j, 1.0).peak_force_N;
       EXPECT_GT(pd, 100.0);
       EXPECT_NEAR(ps, pd, 0.005 * pd);
     }

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "rotordrop/direct/DirectEngine.h"
-#include "rotordrop/direct/EngineComparison.h"
+#include "rotordrop/analysis/TrajectoryComparison.h"
 #include "rotordrop/model/ModelReader.h"
 
 namespace rotordrop {
@@ -36,7 +36,7 @@ RobustMetrics robustMetrics(const ModelDescription& m, const Trajectory& t, doub
   RobustMetrics r;
   for (std::size_t j = 0; j < m.ring_contacts.size(); ++j) {
     const std::string name = m.ring_contacts[j].name;
-    r.add(name + " first impact peak force", direct::firstImpactPeak(t, j, kContactThreshold_N).peak_force_N);
+    r.add(name + " first impact peak force", firstImpactPeak(t, j, kContactThreshold_N).peak_force_N);
     // Peak normal force over the first window after the drop, [drop, drop + 0.1 s].
     double peak = 0;
     for (const auto& s : t.samples)
@@ -68,7 +68,7 @@ TEST_P(RungeKutta4AgreesWithAdaptive, OnTheRobustMetrics) {
   const Trajectory adaptive = simulateDirect(m);
 
   for (std::size_t j = 0; j < m.ring_contacts.size(); ++j) {
-    const double a = direct::firstContactTime(rk4, j), b = direct::firstContactTime(adaptive, j);
+    const double a = firstContactTime(rk4, j), b = firstContactTime(adaptive, j);
     ASSERT_FALSE(std::isnan(a) || std::isnan(b)) << m.ring_contacts[j].name << " must be hit in this case";
     EXPECT_NEAR(a, b, 1e-6) << m.ring_contacts[j].name << " first contact time";
   }

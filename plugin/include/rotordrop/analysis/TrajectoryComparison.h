@@ -11,7 +11,7 @@
 
 #include "rotordrop/trajectory/Trajectory.h"
 
-namespace rotordrop::direct {
+namespace rotordrop {
 
 /// Time at which contact `contact` first closes: the first zero crossing of
 /// its penetration, located by the quadratic through the three samples that
@@ -38,4 +38,4 @@ ImpactPeak firstImpactPeak(const Trajectory& trajectory, std::size_t contact,
 std::vector<double> largestStationSeparation(const Trajectory& a, const Trajectory& b,
                                              double before_s);
 
-}  // namespace rotordrop::direct
+}  // namespace rotordrop

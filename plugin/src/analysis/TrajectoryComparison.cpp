@@ -1,4 +1,4 @@
-#include "rotordrop/direct/EngineComparison.h"
+#include "rotordrop/analysis/TrajectoryComparison.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rotordrop::direct {
+namespace rotordrop {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -92,4 +92,4 @@ std::vector<double> largestStationSeparation(const Trajectory& a, const Trajecto
   return largest;
 }
 
-}  // namespace rotordrop::direct
+}  // namespace rotordrop
