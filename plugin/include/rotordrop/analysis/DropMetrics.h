@@ -124,6 +124,16 @@ struct RotorSpeedMetrics {
   double speed_loss_fraction = 0; // of the spin at the drop
 };
 
+/// A result outside the range where the model means anything, found after
+/// the run (docs/metrics.md lists the codes and their limits). Reported in
+/// summary.json's "warnings" and on stderr; `run --strict` fails on any.
+struct ValidityWarning {
+  std::string code;     // stable identifier, e.g. "penetration_beyond_limit"
+  std::string element;  // the contact, station or race concerned ("" if none)
+  double time_s = 0;    // when it happened (NaN if not tied to a time)
+  std::string message;  // one line for a person, with the numbers and the limit
+};
+
 /// Everything computeDropMetrics measured.
 struct DropMetrics {
   std::vector<TimeWindow> windows;
@@ -132,6 +142,8 @@ struct DropMetrics {
   std::vector<StationMetrics> stations;  // model order
   RotorSpeedMetrics rotor;
   MetricsSettings settings;
+  /// Validity guards that tripped, in the order they were checked.
+  std::vector<ValidityWarning> warnings;
 };
 
 /// Computes the metrics. windows empty: defaultTimeWindows. The trajectory's

@@ -3,7 +3,9 @@
 // downstream tool (metrics, CSV, plots, comparison) reads. SI units.
 
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotordrop {
@@ -33,6 +35,10 @@ struct TrajectorySample {
 
 /// Cost of producing a trajectory, as measured by the engine that made it.
 struct RunStatistics {
+  /// Identifies one run: written into summary.json and trajectory.csv so that
+  /// readers can tell that the two belong together. Empty until the caller
+  /// (e.g. `rotordrop run`) assigns one.
+  std::string run_id;
   std::string engine;      // "simbody" or "direct"
   std::string integrator;  // human-readable integrator name
   double wall_time_s = 0;
@@ -57,6 +63,23 @@ void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out);
 /// "source:line:" on malformed input.
 Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
                              const std::vector<std::string>& race_names);
+
+/// A run that could not finish (a non-finite state, force or step; a step
+/// size underflow; an integrator failure). what() names the time, the
+/// element or state where it is known, and the setting most likely at fault.
+/// partial holds the samples up to the failure, so that callers can keep
+/// them under a name that says they are partial.
+class SimulationFailed : public std::runtime_error {
+ public:
+  SimulationFailed(const std::string& message, double time_s, Trajectory partial)
+      : std::runtime_error(message), time_s_(time_s), partial_(std::move(partial)) {}
+  double time() const { return time_s_; }
+  const Trajectory& partial() const { return partial_; }
+
+ private:
+  double time_s_;
+  Trajectory partial_;
+};
 
 }  // namespace rotordrop
 
