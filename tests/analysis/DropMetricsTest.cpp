@@ -71,7 +71,9 @@ TEST(DropMetrics, ImpactsFirstContactPeakAndMeanForce) {
   EXPECT_DOUBLE_EQ(aux1.peak_penetration_m, 160e-6);
   // (4 * 10 + 80 + 10 * 20 + 2 * 5) kN over 17 contact samples.
   EXPECT_NEAR(aux1.mean_normal_force_in_contact_N, 330e3 / 17, 1e-6);
-  EXPECT_NEAR(aux1.contact_fraction, 17.0 / 301.0, 1e-12);
+  // Time in contact over the run: each sample holds until the next, so the
+  // three episodes last 5, 10 and 2 ms of the 300 ms.
+  EXPECT_NEAR(aux1.contact_fraction, 17e-3 / 0.3, 1e-12);
   // Episode peaks 80, 20 and 5 kN: the median is 20 kN.
   EXPECT_DOUBLE_EQ(aux1.median_impact_peak_N, 20e3);
   EXPECT_DOUBLE_EQ(aux1.first_impact_peak_N, 80e3);
@@ -86,7 +88,7 @@ TEST(DropMetrics, ImpactsFirstContactPeakAndMeanForce) {
   EXPECT_EQ(aux1.windows[0].whirl.motion, ContactMotion::NoContact);
   EXPECT_EQ(aux1.windows[1].impact_count, 2);
   EXPECT_DOUBLE_EQ(aux1.windows[1].peak_normal_force_N, 80e3);
-  // [0.1, 0.2) holds samples 100..199: 15 of 100 in contact.
+  // [0.1, 0.2) holds the first two episodes: 15 ms of 100 ms in contact.
   EXPECT_NEAR(aux1.windows[1].contact_fraction, 15.0 / 100.0, 1e-12);
   EXPECT_EQ(aux1.windows[2].impact_count, 1);
   EXPECT_DOUBLE_EQ(aux1.windows[2].peak_normal_force_N, 5e3);

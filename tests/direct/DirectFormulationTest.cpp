@@ -44,7 +44,9 @@ TEST_P(DirectBothIntegrators, FreeFallIsExact) {
   EXPECT_GT(tr.statistics.steps_taken, 0);
   if (GetParam() == IntegratorKind::RungeKutta4Fixed) {
     EXPECT_EQ(tr.statistics.steps_taken, 5000);  // 0.05 s / 1e-5 s
-    EXPECT_EQ(tr.statistics.rhs_evaluations, 4 * 5000);
+    // Four stages a step; the last step's end derivative is the next first
+    // stage, so only the very first stage is extra.
+    EXPECT_EQ(tr.statistics.rhs_evaluations, 4 * 5000 + 1);
   }
 }
 

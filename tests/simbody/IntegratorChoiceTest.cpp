@@ -10,7 +10,15 @@
 namespace rotordrop {
 namespace {
 
+// The first onset the engine located on its steps, and the first output
+// sample that shows the contact: the first must lie within one output
+// interval before the second, whatever the integrator.
 double firstContactTime(const Trajectory& trajectory) {
+  const auto& episodes = trajectory.step_history.contacts[0].episodes;
+  return episodes.empty() ? -1 : episodes.front().onset_s;
+}
+
+double firstSampleInContact(const Trajectory& trajectory) {
   for (const auto& s : trajectory.samples)
     if (s.contacts[0].normal_force_N > 0) return s.time_s;
   return -1;
@@ -41,9 +49,13 @@ TEST(IntegratorChoice, EverySimbodyIntegratorLandsTheRotorAtTheSameTime) {
     EXPECT_GT(trajectory.statistics.steps_taken, 0);
     const double first_contact_s = firstContactTime(trajectory);
     ASSERT_GT(first_contact_s, 0.1);
+    const double first_sample_s = firstSampleInContact(trajectory);
+    EXPECT_LE(first_contact_s, first_sample_s);
+    EXPECT_GT(first_contact_s, first_sample_s - 1e-5);
     if (reference_s < 0) reference_s = first_contact_s;
-    // Samples are 10 us apart; the integrators agree to within one sample.
-    EXPECT_NEAR(first_contact_s, reference_s, 1.01e-5);
+    // The fixed steps are 10 us; every integrator locates the onset within
+    // a microsecond of the others.
+    EXPECT_NEAR(first_contact_s, reference_s, 1e-6);
   }
 }
 

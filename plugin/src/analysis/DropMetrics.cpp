@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rotordrop/trajectory/StepHistoryRecorder.h"
+
 namespace rotordrop {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -74,8 +76,23 @@ double rotorSpinAt(const ModelDescription& model, const Trajectory& trajectory, 
   return rotorSpin(model, *chosen);
 }
 
+// The contact episodes that count as impacts: those whose peak force
+// exceeds the contact threshold (a graze below it is solver-level touching).
+std::vector<const ContactEpisode*> impactsOf(const ContactStepHistory& history, double threshold_N) {
+  std::vector<const ContactEpisode*> impacts;
+  for (const auto& episode : history.episodes)
+    if (episode.peak_normal_force_N > threshold_N) impacts.push_back(&episode);
+  return impacts;
+}
+
+// Episode end for overlap arithmetic: an open episode lasts to the run's end.
+double episodeEnd(const ContactEpisode& episode, double run_end_s) {
+  return std::isnan(episode.release_s) ? run_end_s : episode.release_s;
+}
+
 ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& trajectory,
-                              std::size_t index, const std::vector<TimeWindow>& windows,
+                              const StepHistory& history, std::size_t index,
+                              const std::vector<TimeWindow>& windows,
                               const MetricsSettings& settings) {
   const auto& description = model.ring_contacts[index];
   const int station = model.stationIndex(description.station);
@@ -85,6 +102,9 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
                                 description.station + "'");
   const double threshold = settings.whirl.contact_force_threshold_N;
   const auto& samples = trajectory.samples;
+  const double run_start_s = samples.front().time_s, run_end_s = samples.back().time_s;
+  const ContactStepHistory& steps = history.contacts[index];
+  const std::vector<const ContactEpisode*> impacts = impactsOf(steps, threshold);
 
   ContactMetrics metrics;
   metrics.name = description.name;
@@ -96,58 +116,48 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
   metrics.peak_normal_force_time_s = kNaN;
   metrics.last_impact_time_s = kNaN;
   metrics.settled_since_s = kNaN;
-  metrics.peak_penetration_m = -std::numeric_limits<double>::infinity();
 
-  std::vector<double> forces;
-  forces.reserve(samples.size());
-  double contact_force_sum = 0;
-  std::size_t contact_samples = 0;
-  for (std::size_t s = 0; s < samples.size(); ++s) {
-    const auto& contact = samples[s].contacts[index];
-    forces.push_back(contact.normal_force_N);
-    metrics.peak_penetration_m = std::max(metrics.peak_penetration_m, contact.penetration_m);
-    if (contact.normal_force_N > threshold) {
-      if (!metrics.touched) metrics.first_contact_time_s = samples[s].time_s;
-      if (s == 0 || samples[s - 1].contacts[index].normal_force_N <= threshold)
-        metrics.last_impact_time_s = samples[s].time_s;
-      metrics.touched = true;
-      ++contact_samples;
-      contact_force_sum += contact.normal_force_N;
-    }
-    if (contact.normal_force_N > metrics.peak_normal_force_N) {
-      metrics.peak_normal_force_N = contact.normal_force_N;
-      metrics.peak_normal_force_time_s = samples[s].time_s;
-    }
-    if (s > 0) {
-      const auto& previous = samples[s - 1].contacts[index];
-      const double dt = samples[s].time_s - samples[s - 1].time_s;
-      metrics.friction_energy_J -=
-          0.5 * dt *
-          (contact.friction_force_N * contact.slip_velocity_m_s +
-           previous.friction_force_N * previous.slip_velocity_m_s);
-    }
-  }
-  if (!metrics.touched) metrics.peak_normal_force_time_s = kNaN;
-  if (samples.back().contacts[index].normal_force_N > threshold)
-    metrics.settled_since_s = metrics.last_impact_time_s;
-  metrics.impact_count = countContactEpisodes(forces, threshold);
+  // Events and extremes: from the step history.
+  metrics.touched = !impacts.empty();
+  metrics.impact_count = static_cast<int>(impacts.size());
+  metrics.peak_penetration_m = steps.max_penetration_m;
+  for (const auto& episode : steps.episodes)
+    metrics.peak_penetration_m = std::max(metrics.peak_penetration_m, episode.peak_penetration_m);
+  metrics.friction_energy_J = steps.friction_energy_J;
+  double contact_time_s = 0;
   std::vector<double> episode_peaks;
-  bool in_episode = false;
-  for (const double force : forces) {
-    const bool now = force > threshold;
-    if (now && !in_episode) episode_peaks.push_back(force);
-    if (now) episode_peaks.back() = std::max(episode_peaks.back(), force);
-    in_episode = now;
+  for (const ContactEpisode* episode : impacts) {
+    if (episode->peak_normal_force_N > metrics.peak_normal_force_N) {
+      metrics.peak_normal_force_N = episode->peak_normal_force_N;
+      metrics.peak_normal_force_time_s = episode->peak_normal_force_time_s;
+    }
+    episode_peaks.push_back(episode->peak_normal_force_N);
+    contact_time_s += episodeEnd(*episode, run_end_s) - episode->onset_s;
   }
-  if (!episode_peaks.empty()) {
+  if (metrics.touched) {
+    metrics.first_contact_time_s = impacts.front()->onset_s;
+    metrics.last_impact_time_s = impacts.back()->onset_s;
+    if (std::isnan(impacts.back()->release_s)) metrics.settled_since_s = impacts.back()->onset_s;
     metrics.first_impact_peak_N = episode_peaks.front();
     std::sort(episode_peaks.begin(), episode_peaks.end());
     const std::size_t n = episode_peaks.size();
     metrics.median_impact_peak_N =
         n % 2 ? episode_peaks[n / 2] : 0.5 * (episode_peaks[n / 2 - 1] + episode_peaks[n / 2]);
   }
-  metrics.contact_fraction =
-      static_cast<double>(contact_samples) / static_cast<double>(samples.size());
+  const double run_length_s = run_end_s - run_start_s;
+  metrics.contact_fraction = run_length_s > 0 ? contact_time_s / run_length_s
+                                              : (metrics.touched ? 1.0 : 0.0);
+
+  // Averages: from the samples.
+  double contact_force_sum = 0;
+  std::size_t contact_samples = 0;
+  for (const auto& sample : samples) {
+    const double force = sample.contacts[index].normal_force_N;
+    if (force > threshold) {
+      ++contact_samples;
+      contact_force_sum += force;
+    }
+  }
   metrics.mean_normal_force_in_contact_N =
       contact_samples ? contact_force_sum / static_cast<double>(contact_samples) : 0.0;
 
@@ -184,20 +194,35 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
     ContactWindowMetrics w;
     w.window = window;
     w.peak_penetration_m = -std::numeric_limits<double>::infinity();
+    // Impacts that start in the window, and the time in contact, from the
+    // episodes; an episode's peak counts where it happens.
+    double contact_time_s = 0;
+    std::vector<const ContactEpisode*> straddling;  // overlap the window, peak outside it
+    for (const ContactEpisode* episode : impacts) {
+      const double from = std::max(episode->onset_s, window.start_s);
+      const double to = std::min(episodeEnd(*episode, run_end_s), window.end_s);
+      if (inWindow(episode->onset_s, window, run_end_s)) ++w.impact_count;
+      if (!(to > from) && !inWindow(episode->onset_s, window, run_end_s)) continue;
+      contact_time_s += std::max(0.0, to - from);
+      if (inWindow(episode->peak_normal_force_time_s, window, run_end_s))
+        w.peak_normal_force_N = std::max(w.peak_normal_force_N, episode->peak_normal_force_N);
+      else
+        straddling.push_back(episode);
+      if (inWindow(episode->peak_penetration_time_s, window, run_end_s))
+        w.peak_penetration_m = std::max(w.peak_penetration_m, episode->peak_penetration_m);
+    }
     std::vector<RelativeOrbitSample> orbit;
     double force_integral = 0;
-    int in_contact = 0;
     const TrajectorySample* previous = nullptr;
-    for (std::size_t s = 0; s < samples.size(); ++s) {
-      const auto& sample = samples[s];
-      if (!inWindow(sample.time_s, window, samples.back().time_s)) continue;
+    for (const auto& sample : samples) {
+      if (!inWindow(sample.time_s, window, run_end_s)) continue;
       const auto& contact = sample.contacts[index];
       ++w.sample_count;
-      const bool contact_now = contact.normal_force_N > threshold;
-      if (contact_now) ++in_contact;
-      const bool contact_before = s > 0 && samples[s - 1].contacts[index].normal_force_N > threshold;
-      if (contact_now && !contact_before) ++w.impact_count;
-      w.peak_normal_force_N = std::max(w.peak_normal_force_N, contact.normal_force_N);
+      // The part of a straddling episode inside the window, and the gap
+      // when nothing touches, are known at the samples only.
+      for (const ContactEpisode* episode : straddling)
+        if (sample.time_s >= episode->onset_s && sample.time_s <= episodeEnd(*episode, run_end_s))
+          w.peak_normal_force_N = std::max(w.peak_normal_force_N, contact.normal_force_N);
       w.peak_penetration_m = std::max(w.peak_penetration_m, contact.penetration_m);
       if (previous)
         force_integral += 0.5 * (sample.time_s - previous->time_s) *
@@ -210,8 +235,9 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
       point.shaft_spin_rad_s = sample.stations[station].spin_rad_s;
       orbit.push_back(point);
     }
-    if (w.sample_count == 0) w.peak_penetration_m = kNaN;
-    w.contact_fraction = w.sample_count ? static_cast<double>(in_contact) / w.sample_count : 0.0;
+    if (w.sample_count == 0 && !std::isfinite(w.peak_penetration_m)) w.peak_penetration_m = kNaN;
+    const double window_length_s = window.end_s - window.start_s;
+    w.contact_fraction = window_length_s > 0 ? std::min(1.0, contact_time_s / window_length_s) : 0.0;
     const double duration = orbit.size() > 1 ? orbit.back().time_s - orbit.front().time_s : 0.0;
     w.mean_normal_force_N = duration > 0 ? force_integral / duration
                                          : (orbit.empty() ? 0.0 : orbit.front().normal_force_N);
@@ -222,7 +248,8 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
 }
 
 StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& trajectory,
-                              std::size_t index, const std::vector<TimeWindow>& windows) {
+                              const StepHistory& history, std::size_t index,
+                              const std::vector<TimeWindow>& windows) {
   StationMetrics metrics;
   metrics.name = model.stations[index].name;
   metrics.radial_clearance_m = kNaN;
@@ -269,6 +296,19 @@ StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& t
   };
   extent(nullptr, metrics.max_radius_m, metrics.max_radius_over_clearance,
          metrics.max_relative_radius_over_clearance, nullptr);
+  // Over the whole run the extremes between samples are known from the steps:
+  // the distance from the ring centre is the clearance plus the penetration.
+  metrics.max_radius_m = std::max(metrics.max_radius_m, history.stations[index].max_radius_m);
+  metrics.max_radius_over_clearance = metrics.max_radius_m / metrics.radial_clearance_m;
+  for (std::size_t c = 0; history.recorded && c < model.ring_contacts.size(); ++c)
+    if (model.ring_contacts[c].name == metrics.contact) {
+      double deepest_m = history.contacts[c].max_penetration_m;
+      for (const auto& episode : history.contacts[c].episodes)
+        deepest_m = std::max(deepest_m, episode.peak_penetration_m);
+      metrics.max_relative_radius_over_clearance =
+          std::max(metrics.max_relative_radius_over_clearance,
+                   1.0 + deepest_m / metrics.radial_clearance_m);
+    }
   for (const auto& window : windows) {
     StationWindowMetrics w;
     w.window = window;
@@ -323,15 +363,21 @@ DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& 
       throw std::invalid_argument("trajectory sample at t = " + std::to_string(sample.time_s) +
                                   " s does not have one entry per station, race and contact");
 
+  // A trajectory made without an engine (read back, or by hand) gets its
+  // history from the samples, so every metric has one definition.
+  const StepHistory history = trajectory.step_history.recorded
+                                  ? trajectory.step_history
+                                  : StepHistoryRecorder::fromSamples(trajectory);
   DropMetrics metrics;
   metrics.settings = settings;
   metrics.drop_time_s = firstFailureTime(model);
   metrics.windows =
       windows.empty() ? defaultTimeWindows(model, trajectory.samples.back().time_s) : windows;
   for (std::size_t c = 0; c < model.ring_contacts.size(); ++c)
-    metrics.contacts.push_back(contactMetrics(model, trajectory, c, metrics.windows, settings));
+    metrics.contacts.push_back(
+        contactMetrics(model, trajectory, history, c, metrics.windows, settings));
   for (std::size_t s = 0; s < model.stations.size(); ++s)
-    metrics.stations.push_back(stationMetrics(model, trajectory, s, metrics.windows));
+    metrics.stations.push_back(stationMetrics(model, trajectory, history, s, metrics.windows));
 
   auto& rotor = metrics.rotor;
   rotor.initial_spin_rad_s = rotorSpin(model, trajectory.samples.front());

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "rotordrop/direct/DirectFormulation.h"
 #include "rotordrop/direct/DormandPrince54.h"
 #include "rotordrop/direct/RungeKutta4.h"
+#include "rotordrop/model/StepSizeBound.h"
+#include "rotordrop/trajectory/StepHistoryRecorder.h"
 
 namespace rotordrop {
 namespace {
@@ -49,9 +52,90 @@ void applyEvent(const ScheduledEvent& event, DirectFormulation& formulation, Eig
   }
 }
 
-/// Drives one integrator through the run: output samples on the grid
-/// k * output_interval (computed by multiplication, so they do not drift),
-/// intervals ending exactly at every event time.
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// The element with the fastest linear eigenvalue |lambda| of its own
+/// oscillator (spring k and damper c on the mass it moves): what limits an
+/// explicit method's stable step (RK4: |lambda| h < 2.78 on the real axis,
+/// 2.83 on the imaginary axis).
+struct FastestElement {
+  std::string name;
+  double rate_1_s = 0;
+};
+
+FastestElement fastestElement(const ModelDescription& model) {
+  FastestElement fastest;
+  auto consider = [&](const std::string& name, double k, double c, double m) {
+    if (!(m > 0)) return;
+    const double natural = std::sqrt(std::max(0.0, k) / m), half_damping = std::abs(c) / (2 * m);
+    // Underdamped: |lambda| = omega_n; overdamped: the fast real root.
+    const double rate = half_damping > natural
+                            ? half_damping + std::sqrt(half_damping * half_damping - natural * natural)
+                            : natural;
+    if (rate > fastest.rate_1_s) fastest = {name, rate};
+  };
+  auto station_mass = [&](const std::string& name) {
+    const int i = model.stationIndex(name);
+    return i < 0 ? 0.0 : model.stations[i].mass_kg;
+  };
+  for (const auto& b : model.magnetic_bearings)
+    consider(b.name, b.stiffness_N_m, b.damping_N_s_m, station_mass(b.station));
+  for (const auto& b : model.fluid_film_bearings)
+    consider(b.name, std::max(b.kxx_N_m, b.kyy_N_m), std::max(b.cxx_N_s_m, b.cyy_N_s_m),
+             station_mass(b.station));
+  for (const auto& s : model.shaft_couplings)
+    for (const auto& station : s.stations)
+      // The curvature spring [1 -2 1] has the eigenvalue 6 Ks.
+      consider(s.name, 6 * s.bending_stiffness_N_m, 6 * s.bending_damping_N_s_m,
+               station_mass(station));
+  for (const auto& s : model.race_supports) {
+    const int r = model.raceIndex(s.race);
+    if (r >= 0) consider(s.name, s.stiffness_N_m, s.damping_N_s_m, model.races[r].mass_kg);
+  }
+  for (const auto& c : model.ring_contacts) {
+    const double period = contactPeriod(model, c);
+    if (std::isfinite(period)) {
+      const double rate = 2 * M_PI / period;
+      if (rate > fastest.rate_1_s) fastest = {c.name, rate};
+    }
+  }
+  return fastest;
+}
+
+/// What to tell the user when the integration stopped: where, and which
+/// setting most likely did it.
+std::string failureMessage(const ModelDescription& model, const std::string& reason,
+                           double time_s) {
+  const SimulationSettings& settings = model.simulation;
+  std::string message = "direct engine: the run failed at t = " + formatNumber(time_s) +
+                        " s: " + reason + ". ";
+  const FastestElement fastest = fastestElement(model);
+  if (settings.integrator == IntegratorKind::RungeKutta4Fixed) {
+    const double stable_step_s = fastest.rate_1_s > 0 ? 2.78 / fastest.rate_1_s : 0;
+    message += "simulation.step = " + formatNumber(settings.fixed_step_s) + " s";
+    if (stable_step_s > 0 && settings.fixed_step_s > stable_step_s)
+      message += " is above RK4's stability limit of about " + formatNumber(stable_step_s) +
+                 " s set by element '" + fastest.name + "' (|lambda| = " +
+                 formatNumber(fastest.rate_1_s) + " 1/s)";
+    message += "; use a smaller simulation.step or the adaptive integrator dormand-prince";
+  } else {
+    message += "the step size collapsed: check simulation.accuracy (" +
+               formatNumber(settings.accuracy) + ") and the stiffest element";
+    if (!fastest.name.empty()) message += " ('" + fastest.name + "')";
+    message += ", e.g. a contact stiffness far above the others";
+  }
+  return message;
+}
+
+/// Drives one integrator through the run. The integrator stops only at event
+/// times and the end; output samples on the grid k * output_interval
+/// (computed by multiplication, so they do not drift) are interpolated from
+/// the step that contains them, and every accepted step feeds the step
+/// history, so neither the trajectory nor the metrics depend on the grid.
 template <class Integrator>
 void integrate(const ModelDescription& model, DirectFormulation& formulation, Integrator& integrator,
                Trajectory& trajectory, const ProgressCallback& progress,
@@ -66,6 +150,7 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
   const std::vector<ScheduledEvent> events = scheduleOf(model);
   std::size_t next_event = 0;
   Eigen::VectorXd y = formulation.initialState();
+  Eigen::VectorXd scratch(y.size()), dydt(y.size());
   double t = 0;
   // Events at or before the start act on the initial state.
   while (next_event < events.size() && events[next_event].time_s <= 0)
@@ -73,43 +158,77 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
 
   const long long output_count = static_cast<long long>(std::floor(end / dt_out + 1e-9)) + 1;
   trajectory.samples.reserve(static_cast<std::size_t>(output_count + 1));
-  long long next_output = 0;
   auto outputTime = [&](long long k) { return std::min(end, static_cast<double>(k) * dt_out); };
   const long long progress_every = std::max<long long>(1, output_count / 100);
 
-  while (true) {
-    double t_output = next_output < output_count ? outputTime(next_output) : end;
-    const double t_event = next_event < events.size() ? events[next_event].time_s : end;
-    // An output time that equals an event time up to rounding is that time,
-    // so the sample is the state just before the event (not just after).
-    if (std::abs(t_output - t_event) <= 1e-13 * std::max(1.0, std::abs(t_event))) t_output = t_event;
-    const double t_stop = std::min({t_output, t_event, end});
-    integrator.advanceTo(rhs, t, y, t_stop);
-    t = t_stop;
-    // The sample at an event time is the state just before the event.
-    if (next_output < output_count && t_stop == t_output) {
-      trajectory.samples.push_back(formulation.sample(t, y));
-      if (observer) observer(t, y, formulation);
-      if (progress && next_output % progress_every == 0) progress(t, end);
+  StepHistoryRecorder recorder(trajectory.station_names.size(), trajectory.race_names.size(),
+                               trajectory.contact_names.size());
+  auto restartRecorder = [&]() {
+    formulation.derivatives(t, y, dydt);
+    recorder.restart(formulation.sample(t, y), formulation.kineticEnergy(y),
+                     formulation.kineticEnergyRate(y, dydt));
+  };
+  auto emit = [&](double time_s, const Eigen::VectorXd& state) {
+    trajectory.samples.push_back(formulation.sample(time_s, state));
+    if (observer) observer(time_s, state, formulation);
+  };
+  emit(0.0, y);
+  long long next_output = 1;
+  restartRecorder();
+
+  // An output time within rounding of a step end is that step end, so the
+  // sample at an event time is the state just before the event.
+  auto sameTime = [](double a, double b) {
+    return std::abs(a - b) <= 1e-13 * std::max(1.0, std::abs(b));
+  };
+  auto on_step = [&](double t_start, double t_end, const Eigen::VectorXd& y_end) {
+    while (next_output < output_count && (outputTime(next_output) <= t_end ||
+                                          sameTime(outputTime(next_output), t_end))) {
+      const double t_output = outputTime(next_output);
+      if (sameTime(t_output, t_end) || t_output >= t_end) {
+        emit(t_end, y_end);
+      } else {
+        integrator.interpolate(t_output, scratch);
+        emit(t_output, scratch);
+      }
+      if (progress && next_output % progress_every == 0) progress(t_output, end);
       ++next_output;
     }
-    bool changed = false;
-    while (next_event < events.size() && events[next_event].time_s <= t_stop &&
-           events[next_event].time_s <= end) {
-      applyEvent(events[next_event++], formulation, y);
-      changed = true;
-    }
-    if (changed) integrator.stateChanged();
-    if (t_stop >= end) {
-      // End time off the output grid: sample it as well.
-      if (trajectory.samples.empty() || trajectory.samples.back().time_s < end) {
-        trajectory.samples.push_back(formulation.sample(t, y));
-        if (observer) observer(t, y, formulation);
+    recorder.step(formulation.sample(t_end, y_end), formulation.kineticEnergy(y_end),
+                  formulation.kineticEnergyRate(y_end, integrator.endDerivative()), [&](double at) {
+                    integrator.interpolate(at, scratch);
+                    return formulation.sample(at, scratch);
+                  });
+    (void)t_start;
+  };
+
+  try {
+    while (t < end) {
+      const double t_stop =
+          std::min(next_event < events.size() ? events[next_event].time_s : end, end);
+      integrator.advanceTo(rhs, t, y, t_stop, on_step);
+      t = t_stop;
+      bool changed = false;
+      while (next_event < events.size() && events[next_event].time_s <= t_stop) {
+        applyEvent(events[next_event++], formulation, y);
+        changed = true;
       }
-      break;
+      if (changed) {
+        integrator.stateChanged();
+        restartRecorder();
+      }
     }
+  } catch (const direct::IntegrationFailure& failure) {
+    trajectory.step_history = recorder.finish();
+    trajectory.statistics.steps_taken = integrator.steps();
+    trajectory.statistics.rhs_evaluations = integrator.rhsEvaluations();
+    throw SimulationFailed(failureMessage(model, failure.what(), failure.time()), failure.time(),
+                           trajectory);
   }
+  // The end time off the output grid is sampled as well.
+  if (trajectory.samples.back().time_s < end) emit(end, y);
   if (progress) progress(end, end);
+  trajectory.step_history = recorder.finish();
   trajectory.statistics.steps_taken = integrator.steps();
   trajectory.statistics.rhs_evaluations = integrator.rhsEvaluations();
 }
@@ -134,19 +253,21 @@ Trajectory direct::simulateDirectObserved(const ModelDescription& model, const S
   std::ostringstream name;
   if (settings.integrator == IntegratorKind::RungeKutta4Fixed) {
     name << "rk4 (fixed step " << settings.fixed_step_s << " s)";
+    trajectory.statistics.integrator = name.str();
     direct::RungeKutta4 integrator(formulation.stateSize(), settings.fixed_step_s);
     integrate(model, formulation, integrator, trajectory, progress, observer);
   } else {
     // Every other kind (the Simbody ones included) runs on Dormand-Prince.
     name << "dormand-prince 5(4) (accuracy " << settings.accuracy << ")";
+    trajectory.statistics.integrator = name.str();
     const Eigen::VectorXd atol = settings.accuracy * formulation.stateScales();
-    // The output interval bounds the step so that no sample is reached by
-    // one huge step across a failure-free stretch.
-    direct::DormandPrince54 integrator(atol, settings.accuracy, std::min(1e-6, settings.output_interval_s),
-                                       settings.output_interval_s);
+    // The step is bounded by the model's contacts, never by the output
+    // interval, so that no impact is stepped over and sampling changes nothing.
+    const double max_step_s = std::min(maximumStepSize(model), std::max(settings.end_time_s, 1e-9));
+    direct::DormandPrince54 integrator(atol, settings.accuracy, std::min(1e-6, max_step_s),
+                                       max_step_s);
     integrate(model, formulation, integrator, trajectory, progress, observer);
   }
-  trajectory.statistics.integrator = name.str();
   trajectory.statistics.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return trajectory;

@@ -416,6 +416,35 @@ EnergyBreakdown DirectFormulation::energy(const Eigen::VectorXd& y) const {
   return out;
 }
 
+double DirectFormulation::kineticEnergy(const Eigen::VectorXd& y) const {
+  double kinetic_J = 0;
+  for (int k = 0; k < body_count_; ++k) {
+    const Body& b = bodies_[k];
+    const Eigen::Index q = positionOffset(k), u = velocityOffset(k);
+    const double th = y[q + 2], w = y[u + 2], e = b.eccentricity_m;
+    const double vcx = y[u] - e * w * std::sin(th), vcy = y[u + 1] + e * w * std::cos(th);
+    kinetic_J += 0.5 * b.mass_kg * (vcx * vcx + vcy * vcy) + 0.5 * b.inertia_kg_m2 * w * w;
+  }
+  return kinetic_J;
+}
+
+double DirectFormulation::kineticEnergyRate(const Eigen::VectorXd& y,
+                                            const Eigen::VectorXd& dydt) const {
+  // d/dt of 1/2 m |v_cg|^2 + 1/2 J w^2 with v_cg = v + e w (-sin th, cos th).
+  double power_W = 0;
+  for (int k = 0; k < body_count_; ++k) {
+    const Body& b = bodies_[k];
+    const Eigen::Index q = positionOffset(k), u = velocityOffset(k);
+    const double th = y[q + 2], w = y[u + 2], e = b.eccentricity_m;
+    const double alpha = dydt[u + 2], sn = std::sin(th), cs = std::cos(th);
+    const double vcx = y[u] - e * w * sn, vcy = y[u + 1] + e * w * cs;
+    const double acx = dydt[u] - e * (alpha * sn + w * w * cs);
+    const double acy = dydt[u + 1] + e * (alpha * cs - w * w * sn);
+    power_W += b.mass_kg * (vcx * acx + vcy * acy) + b.inertia_kg_m2 * w * alpha;
+  }
+  return power_W;
+}
+
 Eigen::VectorXd DirectFormulation::stateScales() const {
   const double length = smallest_clearance_m_;
   const double g = std::max(1e-3, std::hypot(gx_, gy_));

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "rotordrop/model/StepSizeBound.h"
 #include "rotordrop/simbody/SimbodyRotorModel.h"
+#include "rotordrop/trajectory/StepHistoryRecorder.h"
 
 namespace rotordrop {
 
@@ -57,6 +59,60 @@ ConfiguredIntegrator makeIntegrator(MultibodySystem& system, const SimulationSet
   return made;
 }
 
+/// Kinetic energy and the power of every applied force (gravity included) at
+/// a state realized to Dynamics: what the step history's energy balance needs.
+struct PowerState {
+  double kinetic_J = 0, power_W = 0;
+};
+
+PowerState powerOf(const MultibodySystem& system, const SimbodyMatterSubsystem& matter,
+                   const State& state) {
+  PowerState out;
+  out.kinetic_J = matter.calcKineticEnergy(state);
+  const Vector_<SpatialVec>& body_forces = system.getRigidBodyForces(state, Stage::Dynamics);
+  for (MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const MobilizedBody& body = matter.getMobilizedBody(b);
+    // Spatial forces act at the body origin, expressed in Ground.
+    out.power_W += ~body_forces[b][0] * body.getBodyAngularVelocity(state) +
+                   ~body_forces[b][1] * body.getBodyOriginVelocity(state);
+  }
+  out.power_W += ~system.getMobilityForces(state, Stage::Dynamics) * state.getU();
+  return out;
+}
+
+/// The continuous state of one step end, for the step interpolant.
+struct StepEnd {
+  double time_s = 0;
+  Vector y, ydot;
+};
+
+/// What to tell the user when Simbody stopped: where, and which setting
+/// most likely did it.
+std::string failureMessage(const SimulationSettings& settings, const std::string& reason,
+                           double time_s) {
+  std::string message = "simbody engine: the run failed at t = " + formatNumber(time_s) +
+                        " s: " + reason + ". ";
+  switch (settings.integrator) {
+    case IntegratorKind::RungeKutta3Fixed:
+    case IntegratorKind::RungeKuttaMersonFixed:
+      message += "simulation.step = " + formatNumber(settings.fixed_step_s) +
+                 " s is likely above the stability limit of the stiffest element; use a smaller "
+                 "simulation.step or the adaptive integrator rk-merson";
+      break;
+    default:
+      message += "check simulation.accuracy (" + formatNumber(settings.accuracy) +
+                 ") and the stiffest element, e.g. a contact stiffness far above the others";
+  }
+  return message;
+}
+
+bool isFiniteState(const State& state) {
+  const Vector& y = state.getY();
+  for (int i = 0; i < y.size(); ++i)
+    if (!std::isfinite(y[i])) return false;
+  return true;
+}
+
 }  // namespace
 
 Trajectory simulateWithSimbody(const ModelDescription& model, const ProgressCallback& progress) {
@@ -65,25 +121,154 @@ Trajectory simulateWithSimbody(const ModelDescription& model, const ProgressCall
   const SimulationSettings& settings = model.simulation;
   auto configured = makeIntegrator(rotor.system(), settings);
   Integrator& integrator = *configured.integrator;
+  const double end = settings.end_time_s;
+  const double dt_out = settings.output_interval_s;
+  integrator.setFinalTime(end);
+  // Every internal step comes back to us (for the step history and the
+  // interpolated output samples); output times are never landed on, so
+  // that they change nothing.
+  integrator.setReturnEveryInternalStep(true);
+  // Adaptive kinds are bounded by the model's contacts (never by the output
+  // interval); a fixed step is the user's to choose.
+  const bool fixed_step = settings.integrator == IntegratorKind::RungeKutta3Fixed ||
+                          settings.integrator == IntegratorKind::RungeKuttaMersonFixed;
+  const double max_step_s = maximumStepSize(model);
+  if (!fixed_step && std::isfinite(max_step_s)) integrator.setMaximumStepSize(max_step_s);
+  integrator.initialize(rotor.makeInitialState());
 
-  TimeStepper stepper(rotor.system(), integrator);
-  stepper.initialize(rotor.makeInitialState());
-
+  const MultibodySystem& system = rotor.system();
   Trajectory trajectory = rotor.emptyTrajectory();
-  const auto sample_count = static_cast<long long>(
-      std::ceil(settings.end_time_s / settings.output_interval_s - 1e-9));
-  trajectory.samples.reserve(sample_count + 1);
-  trajectory.samples.push_back(rotor.sample(stepper.getState()));
-  for (long long k = 1; k <= sample_count; ++k) {
-    const double t = std::min(settings.end_time_s, k * settings.output_interval_s);
-    stepper.stepTo(t);
-    trajectory.samples.push_back(rotor.sample(stepper.getState()));
-    if (progress) progress(t, settings.end_time_s);
-  }
-
   auto& statistics = trajectory.statistics;
   statistics.engine = "simbody";
   statistics.integrator = configured.description;
+  const long long output_count = static_cast<long long>(std::floor(end / dt_out + 1e-9)) + 1;
+  trajectory.samples.reserve(static_cast<std::size_t>(output_count + 1));
+  auto outputTime = [&](long long k) { return std::min(end, static_cast<double>(k) * dt_out); };
+  const long long progress_every = std::max<long long>(1, output_count / 100);
+
+  StepHistoryRecorder recorder(trajectory.station_names.size(), trajectory.race_names.size(),
+                               trajectory.contact_names.size());
+  StepEnd previous, current;
+  auto keep = [&](StepEnd& into, const State& state) {
+    system.realize(state, Stage::Acceleration);
+    into.time_s = state.getTime();
+    into.y = state.getY();
+    into.ydot = state.getYDot();
+  };
+  // Output samples and contact onsets between step ends come from the cubic
+  // Hermite interpolant of the step, the interpolation Simbody's own
+  // integrators use, evaluated in a scratch state of ours: asking the
+  // integrator for interpolated reports copies the whole State per report
+  // (docs/performance.md). The scratch copy is refreshed after every event,
+  // so that it carries the current failure flags; between events only its
+  // time and continuous variables change.
+  State scratch;
+  auto interpolant = [&](double t) {
+    const double h = current.time_s - previous.time_s;
+    const double s = h > 0 ? (t - previous.time_s) / h : 1.0;
+    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    scratch.setTime(t);
+    scratch.updY() = h00 * previous.y + (h10 * h) * previous.ydot + h01 * current.y +
+                     (h11 * h) * current.ydot;
+    system.realize(scratch, Stage::Velocity);
+    return rotor.sample(scratch);
+  };
+  auto restartRecorder = [&](const State& state) {
+    keep(current, state);
+    scratch = state;
+    const PowerState power = powerOf(system, rotor.matter(), state);
+    recorder.restart(rotor.sample(state), power.kinetic_J, power.power_W);
+  };
+  long long next_output = 0;
+  // An output time within rounding of a step end is that step end, so the
+  // sample at an event time is the state just before the event.
+  auto sameTime = [](double a, double b) {
+    return std::abs(a - b) <= 1e-13 * std::max(1.0, std::abs(b));
+  };
+  auto emitOutputsUpTo = [&](const State& step_end) {
+    const double t_end = step_end.getTime();
+    while (next_output < output_count &&
+           (outputTime(next_output) <= t_end || sameTime(outputTime(next_output), t_end))) {
+      const double t_output = outputTime(next_output);
+      trajectory.samples.push_back(sameTime(t_output, t_end) || t_output >= t_end
+                                       ? rotor.sample(step_end)
+                                       : interpolant(t_output));
+      if (progress && next_output % progress_every == 0) progress(t_output, end);
+      ++next_output;
+    }
+  };
+  auto recordStep = [&](const State& step_end) {
+    if (!(step_end.getTime() > current.time_s)) return;
+    previous = current;
+    keep(current, step_end);
+    emitOutputsUpTo(step_end);
+    const PowerState power = powerOf(system, rotor.matter(), step_end);
+    recorder.step(rotor.sample(step_end), power.kinetic_J, power.power_W, interpolant);
+  };
+
+  double last_event_time = NaN;
+  Array_<EventId> scheduled_ids;
+  HandleEventsOptions handle_options(integrator.getConstraintToleranceInUse());
+  auto fail = [&](const std::string& reason, double time_s) {
+    statistics.steps_taken = integrator.getNumStepsTaken();
+    statistics.rhs_evaluations = integrator.getNumRealizations();
+    trajectory.step_history = recorder.finish();
+    throw SimulationFailed(failureMessage(settings, reason, time_s), time_s, trajectory);
+  };
+  try {
+    restartRecorder(integrator.getState());
+    emitOutputsUpTo(integrator.getState());
+    while (!integrator.isSimulationOver()) {
+      const State& now = integrator.getState();
+      double next_event = Infinity;
+      system.realize(now, Stage::Time);
+      system.calcTimeOfNextScheduledEvent(now, next_event, scheduled_ids,
+                                          last_event_time != now.getTime());
+      // The only report asked for is the end: every step comes back anyway.
+      const Integrator::SuccessfulStepStatus status =
+          integrator.stepTo(end, std::min(next_event, end));
+      const State& reached = integrator.getState();
+      if (!isFiniteState(reached)) fail("the state became non-finite", current.time_s);
+      switch (status) {
+        case Integrator::ReachedReportTime:
+        case Integrator::TimeHasAdvanced:
+        case Integrator::ReachedScheduledEvent:
+          recordStep(reached);
+          break;
+        case Integrator::EndOfSimulation:
+        case Integrator::StartOfContinuousInterval:
+        case Integrator::ReachedStepLimit:
+          break;
+        default:
+          fail("the integrator returned an unexpected status (" +
+                   Integrator::getSuccessfulStepStatusString(status) + ")",
+               reached.getTime());
+      }
+      // Decided by the time reached, not by the status: CPodes reports a
+      // step that ends on the event or final time as a report time, and
+      // keeps doing so instead of announcing the end.
+      if (reached.getTime() >= end) break;
+      if (reached.getTime() >= next_event) {
+        HandleEventsResults results;
+        system.handleEvents(integrator.updAdvancedState(), Event::Cause::Scheduled,
+                            scheduled_ids, handle_options, results);
+        last_event_time = reached.getTime();
+        integrator.reinitialize(results.getLowestModifiedStage(),
+                                results.getExitStatus() == HandleEventsResults::ShouldTerminate);
+        restartRecorder(integrator.getAdvancedState());
+      }
+    }
+  } catch (const SimulationFailed&) {
+    throw;
+  } catch (const std::exception& error) {
+    fail(error.what(), current.time_s);
+  }
+  if (trajectory.samples.empty() || trajectory.samples.back().time_s < end)
+    trajectory.samples.push_back(rotor.sample(integrator.getState()));
+  if (progress) progress(end, end);
+
+  trajectory.step_history = recorder.finish();
   statistics.steps_taken = integrator.getNumStepsTaken();
   statistics.rhs_evaluations = integrator.getNumRealizations();
   statistics.wall_time_s =

@@ -99,6 +99,13 @@ class DirectFormulation {
   /// 1/2 r^T K r like docs/theory.md, which is conserved only for symmetric K).
   EnergyBreakdown energy(const Eigen::VectorXd& y) const;
 
+  /// Kinetic energy of state y alone (cheaper than energy()).
+  double kineticEnergy(const Eigen::VectorXd& y) const;
+  /// Rate of change of the kinetic energy along dydt = f(t, y): the power of
+  /// all applied forces, gravity included (work-energy theorem; the
+  /// unbalance's inertial terms do no work).
+  double kineticEnergyRate(const Eigen::VectorXd& y, const Eigen::VectorXd& dydt) const;
+
   /// Absolute size of each state component (clearance-scaled lengths, a
   /// free-fall speed through the clearance, one radian, the initial spin),
   /// used by adaptive integrators to turn a relative accuracy into per

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include <Eigen/Core>
+
+#include "rotordrop/direct/IntegrationFailure.h"
 
 namespace rotordrop::direct {
 
@@ -21,8 +24,15 @@ namespace rotordrop::direct {
 /// the constructor; stepping does not allocate.
 ///
 /// advanceTo() ends exactly at the requested time (failure, perturbation and
-/// output times): the last step is shortened, and the step size that was in
-/// use before the cut is kept for the next interval when the cut step was fine.
+/// end times): the last step is shortened, and the step size that was in use
+/// before the cut is kept for the next interval when the cut step was fine.
+/// Output times are not stopped at: after every accepted step an observer is
+/// called, and interpolate() evaluates the continuous extension of the step
+/// (Dormand & Prince's fourth-order dense output, Hairer, Norsett & Wanner
+/// II.6), so the sampling never changes the steps.
+///
+/// A step whose error estimate or new state is not finite is rejected like an
+/// inaccurate one; when the step size then underflows, IntegrationFailure.
 class DormandPrince54 {
  public:
   DormandPrince54(Eigen::VectorXd absolute_tolerance, double relative_tolerance,
@@ -32,7 +42,8 @@ class DormandPrince54 {
         h_(initial_step_s),
         h_max_(max_step_s) {
     const Eigen::Index n = atol_.size();
-    for (Eigen::VectorXd* v : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_, &error_})
+    for (Eigen::VectorXd* v : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_, &error_,
+                               &dense_[0], &dense_[1], &dense_[2], &dense_[3]})
       v->resize(n);
     if (!(rtol_ > 0) || !(h_ > 0) || !(h_max_ > 0))
       throw std::invalid_argument("Dormand-Prince: tolerances and steps must be positive");
@@ -50,6 +61,13 @@ class DormandPrince54 {
   /// Integrates from t to t_end adaptively; t == t_end on return.
   template <class System>
   void advanceTo(System& f, double& t, Eigen::VectorXd& y, double t_end) {
+    advanceTo(f, t, y, t_end, [](double, double, const Eigen::VectorXd&) {});
+  }
+
+  /// The same, calling on_step(t_start, t_end_of_step, y_end) after every
+  /// accepted step; inside on_step, interpolate() covers [t_start, t_end_of_step].
+  template <class System, class StepObserver>
+  void advanceTo(System& f, double& t, Eigen::VectorXd& y, double t_end, StepObserver&& on_step) {
     // A sliver left by rounding of two stop times that are equal in exact
     // arithmetic (e.g. 50000 * 2e-6 and 0.1) is not a step.
     if (t_end - t <= 1e-13 * std::max(1.0, std::abs(t_end))) {
@@ -72,21 +90,35 @@ class DormandPrince54 {
         lands = true;
       }
       if (h < 1e-14 * std::max(1.0, std::abs(t)))
-        throw std::runtime_error("Dormand-Prince: step size underflow at t = " + std::to_string(t));
+        throw IntegrationFailure("Dormand-Prince: step size underflow at t = " + std::to_string(t) +
+                                     " s (step " + std::to_string(h) + " s)" +
+                                     (non_finite_ ? ": the derivative or state is not finite" : ""),
+                                 t);
 
       attempt(f, t, y, h);
       const double err = errorNorm(y);
+      // A NaN or infinity anywhere must not pass as a small error (std::max
+      // drops NaN): such a step is rejected and shrunk hard.
+      non_finite_ = !std::isfinite(err);
       // Safety factor 0.9, growth in [0.2, 5] (Hairer's defaults), exponent 1/5.
       const double factor =
-          err == 0 ? 5.0 : std::min(5.0, std::max(0.2, 0.9 * std::pow(err, -0.2)));
-      if (err <= 1.0) {
+          non_finite_ ? 0.2
+          : err == 0  ? 5.0
+                      : std::min(5.0, std::max(0.2, 0.9 * std::pow(err, -0.2)));
+      if (!non_finite_ && err <= 1.0) {
         ++accepted_;
+        const double t_start = t;
         t = lands ? t_end : t + h;
-        y.swap(y_new_);
-        k1_.swap(k7_);  // FSAL: f(t + h, y_new) was the seventh stage
+        y.swap(y_new_);  // y_new_ keeps the start state for the dense output
+        k1_.swap(k7_);  // FSAL: f(t + h, y_new) was the seventh stage; k7_ now holds f(t_start)
+        dense_y_end_ = &y;
+        dense_t0_ = t_start;
+        dense_h_ = t - t_start;
+        dense_ready_ = false;
         const double proposal = h * (last_rejected_ ? std::min(1.0, factor) : factor);
         h_ = (lands && proposal >= h) ? std::max(proposal, h_before_cut) : proposal;
         last_rejected_ = false;
+        on_step(t_start, t, y);
       } else {
         ++rejected_;
         h_ = h * std::min(1.0, factor);
@@ -94,6 +126,32 @@ class DormandPrince54 {
       }
     }
   }
+
+ /// The continuous extension of the last accepted step at time t in
+  /// [t_start, t_end] of that step (fourth order; exact at both ends).
+  void interpolate(double t, Eigen::VectorXd& out) {
+    // Shampine's dense-output coefficients for Dormand-Prince 5(4), as in
+    // Hairer's DOPRI5 (contd5).
+    constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    const Eigen::VectorXd& y_start = y_new_;
+    const Eigen::VectorXd& y_end = *dense_y_end_;
+    if (!dense_ready_) {
+      // After the FSAL swap: k7_ = f(t_start), k1_ = f(t_end).
+      dense_[0] = y_end - y_start;
+      dense_[1] = dense_h_ * k7_ - dense_[0];
+      dense_[2] = dense_[0] - dense_h_ * k1_ - dense_[1];
+      dense_[3] = dense_h_ * (d1 * k7_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k1_);
+      dense_ready_ = true;
+    }
+    const double theta = dense_h_ > 0 ? (t - dense_t0_) / dense_h_ : 1.0;
+    const double rest = 1.0 - theta;
+    out = y_start + theta * (dense_[0] + rest * (dense_[1] + theta * (dense_[2] + rest * dense_[3])));
+  }
+
+  /// f at the end of the last accepted step (the next step's first stage).
+  const Eigen::VectorXd& endDerivative() const { return k1_; }
 
  private:
   template <class System>
@@ -133,7 +191,11 @@ class DormandPrince54 {
     double worst = 0;
     for (Eigen::Index i = 0; i < y.size(); ++i) {
       const double scale = atol_[i] + rtol_ * std::max(std::abs(y[i]), std::abs(y_new_[i]));
-      worst = std::max(worst, std::abs(error_[i]) / scale);
+      const double ratio = std::abs(error_[i]) / scale;
+      // A NaN error or state makes the norm NaN; std::max would drop it.
+      if (std::isnan(ratio) || !std::isfinite(y_new_[i]))
+        return std::numeric_limits<double>::quiet_NaN();
+      worst = std::max(worst, ratio);
     }
     return worst;
   }
@@ -141,6 +203,13 @@ class DormandPrince54 {
   Eigen::VectorXd atol_;
   double rtol_, h_, h_max_;
   Eigen::VectorXd k1_, k2_, k3_, k4_, k5_, k6_, k7_, stage_, y_new_, error_;
+  // Dense output of the last accepted step: start time, length, the four
+  // difference vectors (computed on the first interpolation) and the end state.
+  double dense_t0_ = 0, dense_h_ = 0;
+  Eigen::VectorXd dense_[4];
+  bool dense_ready_ = false;
+  const Eigen::VectorXd* dense_y_end_ = nullptr;
+  bool non_finite_ = false;
   bool fsal_valid_ = false;
   bool last_rejected_ = false;
   long long accepted_ = 0, rejected_ = 0, rhs_evaluations_ = 0;

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "rotordrop/trajectory/StepHistory.h"
+
 namespace rotordrop {
 
 /// Lateral position of a body's geometric centre and its spin rate.
@@ -51,6 +53,9 @@ struct Trajectory {
   std::vector<std::string> race_names;
   std::vector<std::string> contact_names;
   std::vector<TrajectorySample> samples;
+  /// Resolved on every accepted step by the engine (empty for a trajectory
+  /// read back from CSV).
+  StepHistory step_history;
   RunStatistics statistics;
 };
 

@@ -1,0 +1,68 @@
+#pragma once
+// What happened between the output samples: contact episodes, extremes and
+// integrals resolved on every accepted integrator step, with contact onsets
+// and releases located inside the step by the engine's own interpolant. The
+// metrics that depend on an extremum or an event are taken from here, so that
+// they do not depend on the output interval (docs/metrics.md).
+
+#include <limits>
+#include <vector>
+
+namespace rotordrop {
+
+/// One contact episode: a maximal interval over which the penetration is
+/// positive (the surfaces overlap).
+struct ContactEpisode {
+  double onset_s = 0;  // penetration crosses zero upwards (located)
+  /// Penetration crosses zero downwards (located); NaN while the episode
+  /// lasts to the end of the run.
+  double release_s = std::numeric_limits<double>::quiet_NaN();
+  double peak_normal_force_N = 0;
+  double peak_normal_force_time_s = 0;
+  double peak_penetration_m = 0;
+  double peak_penetration_time_s = 0;
+};
+
+/// One ring contact over the whole run, on every accepted step.
+struct ContactStepHistory {
+  std::vector<ContactEpisode> episodes;
+  /// Largest penetration over all step ends (negative: the smallest gap).
+  double max_penetration_m = -std::numeric_limits<double>::infinity();
+  double max_penetration_time_s = std::numeric_limits<double>::quiet_NaN();
+  /// Integral of -F_t v_slip over the steps (trapezoid on step ends): the
+  /// work friction took from the relative sliding.
+  double friction_energy_J = 0;
+};
+
+/// One body (station or race) over the whole run, on every accepted step.
+struct BodyStepHistory {
+  double max_radius_m = 0;  // largest |r| from the housing centre line
+  double max_radius_time_s = 0;
+};
+
+/// Power balance of the run, from the engine's applied-force power at every
+/// step end: kinetic energy gained minus the work of all applied forces is
+/// zero for an exact solution (work-energy theorem), so what is left measures
+/// the integration error.
+struct EnergyBalance {
+  bool available = false;  // the engine reported powers
+  double initial_kinetic_J = 0;
+  double final_kinetic_J = 0;
+  double applied_work_J = 0;  // integral of the applied-force power
+  double absolute_power_integral_J = 0;  // integral of |power|: the energy exchanged
+  /// (final - initial kinetic) - applied work.
+  double residual_J() const { return final_kinetic_J - initial_kinetic_J - applied_work_J; }
+};
+
+/// The step-resolved record of a run. `recorded` is false for a trajectory
+/// that has only samples (read back from CSV, or made by hand in a test).
+struct StepHistory {
+  bool recorded = false;
+  long long steps = 0;  // accepted steps seen
+  std::vector<ContactStepHistory> contacts;  // model order
+  std::vector<BodyStepHistory> stations;     // model order
+  std::vector<BodyStepHistory> races;        // model order
+  EnergyBalance energy;
+};
+
+}  // namespace rotordrop

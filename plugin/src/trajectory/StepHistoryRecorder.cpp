@@ -1,0 +1,224 @@
+#include "rotordrop/trajectory/StepHistoryRecorder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rotordrop {
+namespace {
+
+// Vertex of the parabola through three points (t0 < t1 < t2) whose middle
+// value is the largest: the maximum of a smooth history between step ends.
+// Returns false when the points do not bracket a maximum.
+bool parabolicMaximum(const double t[3], const double v[3], double& t_peak, double& v_peak) {
+  const double d01 = (v[1] - v[0]) / (t[1] - t[0]);
+  const double d12 = (v[2] - v[1]) / (t[2] - t[1]);
+  const double curvature = (d12 - d01) / (t[2] - t[0]);  // half the second derivative
+  if (!(curvature < 0)) return false;
+  // Newton form v(t) = v0 + d01 (t - t0) + curvature (t - t0)(t - t1); v' = 0 at:
+  const double vertex = 0.5 * (t[0] + t[1]) - d01 / (2 * curvature);
+  if (!(vertex >= t[0] && vertex <= t[2])) return false;
+  t_peak = vertex;
+  v_peak = v[0] + d01 * (vertex - t[0]) + curvature * (vertex - t[0]) * (vertex - t[1]);
+  return std::isfinite(v_peak);
+}
+
+}  // namespace
+
+bool StepHistoryRecorder::isTouching(const ContactSample& contact) {
+  // Every normal law pushes only while the surfaces overlap; a force without
+  // overlap can only come from a hand-made history, and counts too.
+  return contact.penetration_m > 0 || contact.normal_force_N > 0;
+}
+
+StepHistoryRecorder::StepHistoryRecorder(std::size_t station_count, std::size_t race_count,
+                                         std::size_t contact_count)
+    : tracks_(contact_count) {
+  history_.recorded = true;
+  history_.contacts.resize(contact_count);
+  history_.stations.resize(station_count);
+  history_.races.resize(race_count);
+}
+
+void StepHistoryRecorder::open(std::size_t c, double time_s) {
+  ContactEpisode episode;
+  episode.onset_s = time_s;
+  episode.peak_normal_force_time_s = time_s;
+  episode.peak_penetration_time_s = time_s;
+  history_.contacts[c].episodes.push_back(episode);
+  tracks_[c].in_contact = true;
+  tracks_[c].points_in_episode = 0;
+}
+
+void StepHistoryRecorder::close(std::size_t c, double time_s) {
+  history_.contacts[c].episodes.back().release_s = time_s;
+  tracks_[c].in_contact = false;
+  tracks_[c].points_in_episode = 0;
+}
+
+void StepHistoryRecorder::observeInContact(std::size_t c, double time_s, double force_N,
+                                           double penetration_m) {
+  ContactTrack& track = tracks_[c];
+  ContactEpisode& episode = history_.contacts[c].episodes.back();
+  auto raise = [](double value, double time, double& peak, double& peak_time) {
+    if (value > peak) {
+      peak = value;
+      peak_time = time;
+    }
+  };
+  raise(force_N, time_s, episode.peak_normal_force_N, episode.peak_normal_force_time_s);
+  raise(penetration_m, time_s, episode.peak_penetration_m, episode.peak_penetration_time_s);
+  // A maximum between step ends: the middle of the last three points is the
+  // largest. The parabola's vertex estimates the true peak to third order in
+  // the step, where the step-end value alone is off to second order.
+  if (track.points_in_episode >= 2) {
+    const double t[3] = {track.t[0], track.t[1], time_s};
+    const double f[3] = {track.force[0], track.force[1], force_N};
+    const double p[3] = {track.penetration[0], track.penetration[1], penetration_m};
+    double t_peak, v_peak;
+    if (f[1] >= f[0] && f[1] >= f[2] && parabolicMaximum(t, f, t_peak, v_peak))
+      raise(v_peak, t_peak, episode.peak_normal_force_N, episode.peak_normal_force_time_s);
+    if (p[1] >= p[0] && p[1] >= p[2] && parabolicMaximum(t, p, t_peak, v_peak))
+      raise(v_peak, t_peak, episode.peak_penetration_m, episode.peak_penetration_time_s);
+  }
+  track.t[0] = track.t[1];
+  track.force[0] = track.force[1];
+  track.penetration[0] = track.penetration[1];
+  track.t[1] = time_s;
+  track.force[1] = force_N;
+  track.penetration[1] = penetration_m;
+  track.points_in_episode = std::min(track.points_in_episode + 1, 2);
+}
+
+void StepHistoryRecorder::observeExtremes(const TrajectorySample& sample) {
+  for (std::size_t c = 0; c < sample.contacts.size(); ++c) {
+    ContactStepHistory& contact = history_.contacts[c];
+    if (sample.contacts[c].penetration_m > contact.max_penetration_m) {
+      contact.max_penetration_m = sample.contacts[c].penetration_m;
+      contact.max_penetration_time_s = sample.time_s;
+    }
+  }
+  auto extend = [&](const std::vector<BodySample>& bodies, std::vector<BodyStepHistory>& out) {
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const double radius = std::hypot(bodies[b].x_m, bodies[b].y_m);
+      if (radius > out[b].max_radius_m) {
+        out[b].max_radius_m = radius;
+        out[b].max_radius_time_s = sample.time_s;
+      }
+    }
+  };
+  extend(sample.stations, history_.stations);
+  extend(sample.races, history_.races);
+}
+
+double StepHistoryRecorder::locateCrossing(std::size_t c, double t_low, double t_high,
+                                           bool touching_at_high,
+                                           const StepInterpolant& interpolant) const {
+  // Bisection on "touching": robust whatever the interpolant (a step's dense
+  // output, or sample-and-hold between samples); a 1e-4 s step needs about
+  // 17 halvings to reach the tolerance, paid only at onsets and releases.
+  while (t_high - t_low > kLocationTolerance_s) {
+    const double t = 0.5 * (t_low + t_high);
+    if (!(t > t_low && t < t_high)) break;  // rounding: the bracket cannot shrink
+    if (isTouching(interpolant(t).contacts[c]) == touching_at_high)
+      t_high = t;
+    else
+      t_low = t;
+  }
+  return t_high;  // the first time known to be on the new side
+}
+
+void StepHistoryRecorder::restart(const TrajectorySample& sample, double kinetic_J,
+                                  double power_W) {
+  if (sample.contacts.size() != tracks_.size())
+    throw std::invalid_argument("step history: sample has the wrong number of contacts");
+  if (!started_) {
+    started_ = true;
+    history_.energy.available = std::isfinite(kinetic_J) && std::isfinite(power_W);
+    history_.energy.initial_kinetic_J = kinetic_J;
+  } else if (history_.energy.available) {
+    // An event that changed the velocities (none does today) puts its work in.
+    history_.energy.applied_work_J += kinetic_J - previous_kinetic_J_;
+  }
+  for (std::size_t c = 0; c < tracks_.size(); ++c) {
+    const ContactSample& now = sample.contacts[c];
+    const bool touching = isTouching(now);
+    if (touching && !tracks_[c].in_contact) open(c, sample.time_s);
+    if (!touching && tracks_[c].in_contact) close(c, sample.time_s);
+    if (touching) {
+      // The event starts a new smooth stretch: no parabola across it.
+      tracks_[c].points_in_episode = 0;
+      observeInContact(c, sample.time_s, now.normal_force_N, now.penetration_m);
+    }
+    tracks_[c].friction_power_W = -now.friction_force_N * now.slip_velocity_m_s;
+  }
+  observeExtremes(sample);
+  previous_ = sample;
+  previous_kinetic_J_ = kinetic_J;
+  previous_power_W_ = power_W;
+  history_.energy.final_kinetic_J = kinetic_J;
+}
+
+void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, double power_W,
+                               const StepInterpolant& interpolant) {
+  if (!started_) throw std::logic_error("step history: step() before restart()");
+  if (end.contacts.size() != tracks_.size())
+    throw std::invalid_argument("step history: sample has the wrong number of contacts");
+  ++history_.steps;
+  const double dt = end.time_s - previous_.time_s;
+  for (std::size_t c = 0; c < tracks_.size(); ++c) {
+    const ContactSample& now = end.contacts[c];
+    const bool touching = isTouching(now);
+    if (touching != tracks_[c].in_contact) {
+      const double t_cross = locateCrossing(c, previous_.time_s, end.time_s, touching, interpolant);
+      if (touching)
+        open(c, t_cross);
+      else
+        close(c, t_cross);
+    }
+    if (touching) observeInContact(c, end.time_s, now.normal_force_N, now.penetration_m);
+    const double friction_power_W = -now.friction_force_N * now.slip_velocity_m_s;
+    history_.contacts[c].friction_energy_J +=
+        0.5 * dt * (friction_power_W + tracks_[c].friction_power_W);
+    tracks_[c].friction_power_W = friction_power_W;
+  }
+  observeExtremes(end);
+  EnergyBalance& energy = history_.energy;
+  if (energy.available) {
+    if (std::isfinite(power_W) && std::isfinite(kinetic_J)) {
+      energy.applied_work_J += 0.5 * dt * (power_W + previous_power_W_);
+      energy.absolute_power_integral_J += 0.5 * dt * (std::abs(power_W) + std::abs(previous_power_W_));
+      energy.final_kinetic_J = kinetic_J;
+    } else {
+      energy.available = false;
+    }
+  }
+  previous_ = end;
+  previous_kinetic_J_ = kinetic_J;
+  previous_power_W_ = power_W;
+}
+
+StepHistory StepHistoryRecorder::finish() { return history_; }
+
+StepHistory StepHistoryRecorder::fromSamples(const Trajectory& trajectory) {
+  StepHistoryRecorder recorder(trajectory.station_names.size(), trajectory.race_names.size(),
+                               trajectory.contact_names.size());
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const auto& samples = trajectory.samples;
+  if (samples.empty()) return recorder.finish();
+  recorder.restart(samples.front(), kNaN, kNaN);
+  for (std::size_t s = 1; s < samples.size(); ++s) {
+    const TrajectorySample& a = samples[s - 1];
+    const TrajectorySample& b = samples[s];
+    // Sample and hold: between two samples the earlier one stands, so an
+    // episode starts and ends at the first sample that shows it, as a
+    // sampled history can only tell.
+    auto hold = [&a, &b](double t) { return t < b.time_s ? a : b; };
+    recorder.step(b, kNaN, kNaN, hold);
+  }
+  StepHistory history = recorder.finish();
+  history.recorded = false;  // made from samples, not from an engine's steps
+  return history;
+}
+
+}  // namespace rotordrop
