@@ -1,7 +1,13 @@
 // The right-hand side and the integrator steps must not allocate. Eigen
-// allocates through malloc, not operator new, so this executable interposes
-// malloc itself (glibc exports the real one as __libc_malloc) and counts the
-// calls made while the code under test runs.
+// allocates through malloc, not operator new, so the count has to see malloc
+// itself (operator new ends up there too), and it is taken while the code
+// under test runs.
+//
+// Normally this executable interposes malloc (glibc exports the real one as
+// __libc_malloc). Under AddressSanitizer that cannot work: ASan owns malloc,
+// and memory from __libc_malloc later freed through ASan's free is a crash.
+// There the count comes from ASan's allocator instead, which calls a hook on
+// every allocation (malloc, calloc, realloc and operator new alike).
 
 #include <atomic>
 #include <cstdlib>
@@ -13,13 +19,40 @@
 #include "rotordrop/direct/DormandPrince54.h"
 #include "rotordrop/direct/RungeKutta4.h"
 
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
-extern "C" void* __libc_realloc(void* pointer, std::size_t size);
+#if defined(__SANITIZE_ADDRESS__)
+#define ROTORDROP_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROTORDROP_TEST_UNDER_ASAN 1
+#endif
+#endif
 
 namespace {
 std::atomic<long long> g_allocations{0};
 }  // namespace
+
+#ifdef ROTORDROP_TEST_UNDER_ASAN
+
+// gcc 12 installs no <sanitizer/allocator_interface.h>; libasan has the
+// function all the same.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void* pointer, std::size_t size),
+    void (*free_hook)(const volatile void* pointer));
+
+namespace {
+void countAllocation(const volatile void*, std::size_t) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+// ASan refuses a null free hook.
+void ignoreFree(const volatile void*) {}
+const bool g_counting = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree) != 0;
+}  // namespace
+
+#else
+
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
+extern "C" void* __libc_realloc(void* pointer, std::size_t size);
 
 extern "C" void* malloc(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -34,10 +67,17 @@ extern "C" void* realloc(void* pointer, std::size_t size) {
   return __libc_realloc(pointer, size);
 }
 
+namespace {
+const bool g_counting = true;
+}  // namespace
+
+#endif
+
 namespace rotordrop {
 namespace {
 
 TEST(DirectAllocation, RightHandSideAndStepsDoNotAllocate) {
+  ASSERT_TRUE(g_counting) << "the sanitizer did not take the allocation hook";
   ModelDescription m = test::allElementsRig();
   direct::DirectFormulation f(m);
   Eigen::VectorXd y = f.initialState(), dydt(f.stateSize());
