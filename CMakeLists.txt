@@ -18,6 +18,17 @@ foreach(flags_var CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO
   string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " " ${flags_var} "${${flags_var}}")
 endforeach()
 
+# The sanitizer job (scripts/run_sanitizers.sh) builds everything of ours with
+# ASan+UBSan. Any UB report aborts rather than prints, so a finding fails the
+# test that triggered it instead of scrolling past in a log.
+option(ROTORDROP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ROTORDROP_SANITIZE)
+  set(ROTORDROP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                               -fno-sanitize-recover=undefined)
+  add_compile_options(${ROTORDROP_SANITIZE_FLAGS})
+  add_link_options(${ROTORDROP_SANITIZE_FLAGS})
+endif()
+
 find_package(Simbody 3.7 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)

@@ -9,7 +9,13 @@ function(step)
   endif()
 endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# CONSUMER_LINK_FLAGS: the sanitizer runtime, when the installed libraries
+# are instrumented (see CMakeLists.txt here).
+set(link_flags)
+if(CONSUMER_LINK_FLAGS)
+  set(link_flags -DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINK_FLAGS})
+endif()
 step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
-     -DCMAKE_BUILD_TYPE=Release)
+     -DCMAKE_BUILD_TYPE=Release ${link_flags})
 step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 step(${WORK_DIR}/build/amb_touchdown)
