@@ -88,7 +88,7 @@ TEST(ModelFormatDocs, EveryElementAndAttributeOfTheSchemaIsDocumented) {
       ASSERT_NE(row, section->second.end())
           << "<" << element.name << "> attribute '" << attribute.name << "' is not documented";
       const std::vector<std::string>& cell = row->second;
-      ASSERT_EQ(cell.size(), 5u) << element.name << "." << attribute.name;
+      ASSERT_EQ(cell.size(), 6u) << element.name << "." << attribute.name;
       // Unit column: the SI unit, or a dash for values without units.
       std::string unit = "—";
       if (attribute.kind == QuantityKind::ContactStiffness) unit = "N/m^n";
@@ -100,6 +100,9 @@ TEST(ModelFormatDocs, EveryElementAndAttributeOfTheSchemaIsDocumented) {
       else if (!attribute.default_value.empty())
         EXPECT_EQ(cell[3], "`" + attribute.default_value + "`") << element.name << "." << attribute.name;
       else EXPECT_EQ(cell[3], attribute.default_note) << element.name << "." << attribute.name;
+      // Range column: the schema's range for numbers, a dash otherwise.
+      EXPECT_EQ(cell[4], isNumericKind(attribute.kind) ? attribute.range.text() : "—")
+          << element.name << "." << attribute.name;
       for (const auto& word : attribute.choices)
         EXPECT_NE(cell[1].find("`" + word + "`"), std::string::npos)
             << element.name << "." << attribute.name << " choice " << word;
@@ -123,6 +126,17 @@ TEST(ModelFormatDocs, EveryUnitSuffixIsListed) {
   for (const auto& dimension : allQuantityDimensions())
     for (const auto& unit : dimension.units)
       EXPECT_NE(docs.find("`" + unit.suffix + "`"), std::string::npos) << unit.suffix;
+}
+
+TEST(ModelFormatDocs, TheReadersLimitsAreStated) {
+  const std::string docs = readDocs();
+  // Typed here as the docs state them; the constants must agree.
+  EXPECT_EQ(kMaxModelFileBytes, 4u * 1024 * 1024);
+  EXPECT_NE(docs.find("4 MiB (4194304 bytes"), std::string::npos);
+  EXPECT_EQ(kMaxOutputSamples, 5e7);
+  EXPECT_NE(docs.find("5e7 samples"), std::string::npos);
+  EXPECT_EQ(kMaxOutputBytes, 2.0 * 1024 * 1024 * 1024);
+  EXPECT_NE(docs.find("2 GiB"), std::string::npos);
 }
 
 TEST(ModelFormatDocs, TheExampleModelReads) {

@@ -212,12 +212,12 @@ TEST(ModelErrors, KineticFrictionAboveStaticFriction) {
 TEST(ModelErrors, FrictionCoefficientsRequiredUnlessFrictionIsNone) {
   expectError({kContactHead + "clearance=\"1 mm\" stiffness=\"5e8\" kinetic_friction=\"0.2\"/>"}, 5,
               "<ring_contact name=\"c\"> is missing attribute 'static_friction' (required unless "
-              "friction=\"none\"); expected a friction coefficient >= 0");
+              "friction=\"none\"); expected a friction coefficient in [0, 2]");
   expectError({kContactHead + "clearance=\"1 mm\" stiffness=\"5e8\" static_friction=\"0.5\" "
                               "kinetic_friction=\"-0.2\"/>"},
               5,
               "<ring_contact name=\"c\"> attribute 'kinetic_friction' is -0.2; expected a friction "
-              "coefficient >= 0");
+              "coefficient in [0, 2]");
 }
 
 TEST(ModelErrors, WrongOrMissingFormatVersion) {
@@ -266,7 +266,9 @@ TEST(ModelErrors, ContactLawConsistency) {
               "exponent 1 for the linear law (or law=\"hertz\" for n != 1)");
   expectError({kContactHead + "clearance=\"1 mm\" stiffness=\"5e8\" law=\"hertz\" exponent=\"0.5\" "
                               "friction=\"none\"/>"},
-              5, "<ring_contact name=\"c\"> attribute 'exponent' is 0.5; expected a contact exponent >= 1");
+              5,
+              "<ring_contact name=\"c\"> attribute 'exponent' is 0.5; expected a contact exponent in "
+              "[1, 3]");
   expectError({kContactHead + "clearance=\"1 mm\" stiffness=\"5e8\" law=\"spring\" friction=\"none\"/>"},
               5,
               "<ring_contact name=\"c\"> attribute 'law' is 'spring'; expected one of linear, "
@@ -424,25 +426,47 @@ TEST(ModelSets, CommandLineOverridesApplyAfterTheFilesSets) {
   EXPECT_NEAR(model.stations[1].initial_spin_rad_s, 6.283185307179586, 1e-12);
 }
 
-Failure parseFailure(const std::string& text) {
-  Failure failure;
+/// What parseParameterOverride threw: "syntax: ..." for an
+/// OverrideSyntaxError, "model: ..." for a ModelError, "accepted" otherwise.
+std::string parseFailure(const std::string& text) {
   try {
     parseParameterOverride(text);
+  } catch (const OverrideSyntaxError& error) {
+    return std::string("syntax: ") + error.what();
   } catch (const ModelError& error) {
-    failure = {true, error.file(), error.line(), error.message(), error.what()};
+    return std::string("model: ") + error.what();
   }
-  return failure;
+  return "accepted";
 }
 
-TEST(ModelSets, MalformedOverrides) {
-  EXPECT_EQ(parseFailure("aux1.stiffness").what,
-            "command line: --set 'aux1.stiffness' has no '='; expected path=value, e.g. "
+// Malformed --set texts are command-line usage errors (the app exits 2), not
+// model errors (exit 1): they are wrong whatever the model.
+TEST(ModelSets, MalformedOverridesAreSyntaxErrorsNotModelErrors) {
+  EXPECT_EQ(parseFailure("aux1.stiffness"),
+            "syntax: --set 'aux1.stiffness' has no '='; expected path=value, e.g. "
             "aux1.stiffness=5e7");
-  EXPECT_EQ(parseFailure("stiffness=5").what,
-            "command line: --set 'stiffness=5' has path 'stiffness'; expected element.attribute, "
+  EXPECT_EQ(parseFailure("=5e7"),
+            "syntax: --set '=5e7' has path ''; expected element.attribute, e.g. aux1.stiffness or "
+            "simulation.end_time");
+  EXPECT_EQ(parseFailure("stiffness=5"),
+            "syntax: --set 'stiffness=5' has path 'stiffness'; expected element.attribute, "
             "e.g. aux1.stiffness or simulation.end_time");
-  EXPECT_EQ(parseFailure("aux1.stiffness= ").what,
-            "command line: --set 'aux1.stiffness= ' has an empty value; expected path=value");
+  EXPECT_EQ(parseFailure("aux1.=5"),
+            "syntax: --set 'aux1.=5' has path 'aux1.'; expected element.attribute, e.g. "
+            "aux1.stiffness or simulation.end_time");
+  EXPECT_EQ(parseFailure("aux1.stiffness= "),
+            "syntax: --set 'aux1.stiffness= ' has an empty value; expected path=value");
+  EXPECT_EQ(parseFailure(""), "syntax: --set '' has no '='; expected path=value, e.g. aux1.stiffness=5e7");
+  // The type the app catches for exit code 2 is a std::invalid_argument.
+  EXPECT_THROW(parseParameterOverride("x"), std::invalid_argument);
+}
+
+TEST(ModelSets, WellFormedOverridesTheModelRejectsStayModelErrors) {
+  EXPECT_EQ(parseFailure("aux9.stiffness=1"), "accepted");
+  EXPECT_THROW(readModelString(inlineModel({}), "inline.xml", {parseParameterOverride("A.masss=1")}),
+               ModelError);
+  EXPECT_THROW(readModelString(inlineModel({}), "inline.xml", {parseParameterOverride("A.mass=-1")}),
+               ModelError);
 }
 
 // Include tests write small files into a fresh directory.
@@ -575,9 +599,14 @@ TEST_F(IncludeTest, MissingIncludedFile) {
   ASSERT_TRUE(failure.thrown);
   EXPECT_EQ(failure.file, a);
   EXPECT_EQ(failure.line, 2);
-  EXPECT_TRUE(contains(failure.message, "cannot be opened"));
-  EXPECT_TRUE(contains(readFileFailure((directory_ / "absent.xml").string()).message,
-                       "cannot open the model file"));
+  EXPECT_EQ(failure.message,
+            "<include> file '" + (directory_ / "nowhere.xml").string() +
+                "' cannot be opened (it does not exist); expected a regular XML file of at most "
+                "4194304 bytes (4 MiB) (path relative to the including file)");
+  const std::string absent = (directory_ / "absent.xml").string();
+  EXPECT_EQ(readFileFailure(absent).what,
+            absent + ": the model file cannot be opened (it does not exist); expected a regular "
+                     "XML file of at most 4194304 bytes (4 MiB)");
 }
 
 TEST_F(IncludeTest, WrongFormatInAnIncludedFile) {

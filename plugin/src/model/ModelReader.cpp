@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -44,6 +46,26 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* const kCommandLine = "command line";
+const std::string kSizeLimitText =
+    "at most " + std::to_string(kMaxModelFileBytes) + " bytes (" +
+    std::to_string(kMaxModelFileBytes / (1024 * 1024)) + " MiB)";
+const std::string kFileExpectation = "a regular XML file of " + kSizeLimitText;
+constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+
+/// "1e13" (not "1e+13"), "1e-9 s", "3.43 GiB": numbers in messages, 3 significant digits.
+std::string formatSi(double value, const std::string& unit) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  std::string text = buffer;
+  for (const auto& [noise, clean] : {std::pair{"e+0", "e"}, {"e+", "e"}, {"e-0", "e-"}}) {
+    const auto at = text.find(noise);
+    if (at != std::string::npos) {
+      text.replace(at, std::string(noise).size(), clean);
+      break;
+    }
+  }
+  return unit.empty() ? text : text + " " + unit;
+}
 
 std::string trim(const std::string& text) {
   const auto first = text.find_first_not_of(" \t\r\n");
@@ -160,22 +182,16 @@ class Loader {
     std::error_code ignored;
     const std::string key = fs::weakly_canonical(fs::path(display_path), ignored).string();
     checkCycle(key, display_path, include_file, include_line);
-    std::ifstream stream(display_path, std::ios::binary);
-    if (!stream) {
-      if (include_file.empty())
-        throw ModelError(display_path, 0, "cannot open the model file; expected a readable XML file");
-      throw ModelError(include_file, include_line,
-                       "<include> file '" + display_path +
-                           "' cannot be opened; expected a readable XML file (path relative to the "
-                           "including file)");
-    }
-    std::ostringstream text;
-    text << stream.rdbuf();
-    loadText(text.str(), display_path, fs::path(display_path).parent_path(), key);
+    const std::string text = readBoundedFile(display_path, include_file, include_line);
+    loadText(text, display_path, fs::path(display_path).parent_path(), key);
   }
 
   void loadText(const std::string& xml, const std::string& display_path, const fs::path& base_dir,
                 const std::string& key) {
+    if (xml.size() > kMaxModelFileBytes)
+      throw ModelError(display_path, 0,
+                       "the model text is " + std::to_string(xml.size()) + " bytes; expected " +
+                           kSizeLimitText);
     include_stack_.emplace_back(key, display_path);
     tinyxml2::XMLDocument document;
     if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
@@ -222,6 +238,48 @@ class Loader {
   }
 
  private:
+  /// The file's contents, refusing anything but a regular file of at most
+  /// kMaxModelFileBytes: reading /dev/zero would grow memory without end and
+  /// opening a FIFO would block until someone writes to it. The status is
+  /// checked before opening, and the read is bounded too, because a file
+  /// can grow (or be replaced) between the check and the read.
+  static std::string readBoundedFile(const std::string& path, const std::string& include_file,
+                                     int include_line) {
+    const auto refuse = [&](const std::string& problem) {
+      if (include_file.empty())
+        return ModelError(path, 0, "the model file " + problem + "; expected " + kFileExpectation);
+      return ModelError(include_file, include_line,
+                        "<include> file '" + path + "' " + problem + "; expected " +
+                            kFileExpectation + " (path relative to the including file)");
+    };
+    std::error_code error;
+    const fs::file_status status = fs::status(path, error);
+    if (error || !fs::exists(status)) throw refuse("cannot be opened (it does not exist)");
+    switch (status.type()) {
+      case fs::file_type::regular: break;
+      case fs::file_type::directory: throw refuse("is a directory");
+      case fs::file_type::fifo: throw refuse("is a FIFO (named pipe)");
+      case fs::file_type::character: throw refuse("is a character device");
+      case fs::file_type::block: throw refuse("is a block device");
+      case fs::file_type::socket: throw refuse("is a socket");
+      default: throw refuse("is not a regular file");
+    }
+    const std::uintmax_t size = fs::file_size(path, error);
+    if (!error && size > kMaxModelFileBytes)
+      throw refuse("is " + std::to_string(size) + " bytes");
+    std::ifstream stream(path, std::ios::binary);
+    if (!stream) throw refuse("cannot be opened");
+    std::string text;
+    char chunk[65536];
+    while (stream.read(chunk, sizeof chunk) || stream.gcount() > 0) {
+      text.append(chunk, static_cast<std::size_t>(stream.gcount()));
+      if (text.size() > kMaxModelFileBytes)
+        throw refuse("is more than " + std::to_string(kMaxModelFileBytes) + " bytes");
+    }
+    if (stream.bad()) throw refuse("cannot be read");
+    return text;
+  }
+
   void checkCycle(const std::string& key, const std::string& display_path,
                   const std::string& include_file, int include_line) {
     for (std::size_t i = 0; i < include_stack_.size(); ++i)
@@ -428,8 +486,6 @@ class Resolver {
 // ---------------------------------------------------------------------------
 // Pass 3: values.
 
-enum class Bound { AnySign, NonNegative, Positive };
-
 /// Reads the attributes of one element with its schema's defaults.
 class ElementValues {
  public:
@@ -457,18 +513,15 @@ class ElementValues {
     }
   }
 
-  /// A number, checked against a bound; phrase names the quantity in the
-  /// message ("a radial clearance"); empty uses the dimension's phrase.
-  double number(const std::string& name, Bound bound = Bound::AnySign,
-                const std::string& phrase = "") const {
+  /// A number, checked against its range in the schema.
+  double number(const std::string& name) const {
+    const AttributeSchema& schema = attributeSchema(name);
     const Quantity value = quantity(name);
-    const bool ok = bound == Bound::AnySign || (bound == Bound::NonNegative && value.value_si >= 0) ||
-                    (bound == Bound::Positive && value.value_si > 0);
-    if (!ok) {
+    if (!schema.range.contains(value.value_si)) {
       const std::string what =
-          phrase.empty() ? quantityDimension(attributeSchema(name).kind).phrase : phrase;
+          schema.phrase.empty() ? quantityDimension(schema.kind).phrase : schema.phrase;
       throw error(name, "attribute '" + name + "' is " + value.as_written + "; expected " + what +
-                            (bound == Bound::Positive ? " > 0" : " >= 0"));
+                            " " + schema.range.text());
     }
     return value.value_si;
   }
@@ -496,6 +549,7 @@ class ElementValues {
   }
 
   int line() const { return element_.line; }
+  std::string rangeText(const std::string& name) const { return attributeSchema(name).range.text(); }
   const RawElement& raw() const { return element_; }
 
  private:
@@ -544,6 +598,7 @@ class Converter {
     for (const auto& element : flat_.elements)
       if (element.schema->name == "race_support")
         model.race_supports.push_back(readRaceSupport(ElementValues(element), model));
+    checkOutputSize(model, source_file);
     return model;
   }
 
@@ -584,11 +639,10 @@ class Converter {
   static StationDescription readStation(const ElementValues& values) {
     StationDescription station;
     station.name = values.text("name");
-    // A massless free body would make the mass matrix singular.
-    station.mass_kg = values.number("mass", Bound::Positive);
-    station.polar_inertia_kg_m2 = values.number("polar_inertia", Bound::Positive);
-    station.unbalance_eccentricity_m = values.number("unbalance", Bound::NonNegative, "an unbalance eccentricity");
-    station.shaft_radius_m = values.number("shaft_radius", Bound::Positive, "a shaft radius");
+    station.mass_kg = values.number("mass");
+    station.polar_inertia_kg_m2 = values.number("polar_inertia");
+    station.unbalance_eccentricity_m = values.number("unbalance");
+    station.shaft_radius_m = values.number("shaft_radius");
     station.initial_spin_rad_s = values.number("spin");
     station.source_line = values.line();
     return station;
@@ -597,8 +651,8 @@ class Converter {
   static RaceDescription readRace(const ElementValues& values) {
     RaceDescription race;
     race.name = values.text("name");
-    race.mass_kg = values.number("mass", Bound::Positive);
-    race.polar_inertia_kg_m2 = values.number("polar_inertia", Bound::Positive);
+    race.mass_kg = values.number("mass");
+    race.polar_inertia_kg_m2 = values.number("polar_inertia");
     race.initial_spin_rad_s = values.number("spin");
     race.source_line = values.line();
     return race;
@@ -618,10 +672,10 @@ class Converter {
     if (shaft.stations.size() < 2)
       throw values.error("stations", "attribute 'stations' lists only one station; expected at "
                                      "least two stations to couple");
-    shaft.bending_stiffness_N_m = values.number("bending_stiffness", Bound::NonNegative);
-    shaft.bending_damping_N_s_m = values.number("bending_damping", Bound::NonNegative);
-    shaft.torsional_stiffness_N_m_rad = values.number("torsional_stiffness", Bound::NonNegative);
-    shaft.torsional_damping_N_m_s_rad = values.number("torsional_damping", Bound::NonNegative);
+    shaft.bending_stiffness_N_m = values.number("bending_stiffness");
+    shaft.bending_damping_N_s_m = values.number("bending_damping");
+    shaft.torsional_stiffness_N_m_rad = values.number("torsional_stiffness");
+    shaft.torsional_damping_N_m_s_rad = values.number("torsional_damping");
     shaft.source_line = values.line();
     return shaft;
   }
@@ -630,8 +684,8 @@ class Converter {
     MagneticBearingDescription bearing;
     bearing.name = values.text("name");
     bearing.station = reference(values, "station", {"station"}, "station");
-    bearing.stiffness_N_m = values.number("stiffness", Bound::NonNegative);
-    bearing.damping_N_s_m = values.number("damping", Bound::NonNegative);
+    bearing.stiffness_N_m = values.number("stiffness");
+    bearing.damping_N_s_m = values.number("damping");
     bearing.source_line = values.line();
     return bearing;
   }
@@ -640,14 +694,12 @@ class Converter {
     FluidFilmBearingDescription bearing;
     bearing.name = values.text("name");
     bearing.station = reference(values, "station", {"station"}, "station");
-    // Only the direct terms must be >= 0; the cross-coupled terms of a
-    // journal bearing can have either sign (Table 1 has Cyx = -210 N*s/m).
-    bearing.kxx_N_m = values.number("kxx", Bound::NonNegative, "a direct stiffness");
-    bearing.kyy_N_m = values.number("kyy", Bound::NonNegative, "a direct stiffness");
+    bearing.kxx_N_m = values.number("kxx");
+    bearing.kyy_N_m = values.number("kyy");
     bearing.kxy_N_m = values.number("kxy");
     bearing.kyx_N_m = values.number("kyx");
-    bearing.cxx_N_s_m = values.number("cxx", Bound::NonNegative, "a direct damping coefficient");
-    bearing.cyy_N_s_m = values.number("cyy", Bound::NonNegative, "a direct damping coefficient");
+    bearing.cxx_N_s_m = values.number("cxx");
+    bearing.cyy_N_s_m = values.number("cyy");
     bearing.cxy_N_s_m = values.number("cxy");
     bearing.cyx_N_s_m = values.number("cyx");
     bearing.source_line = values.line();
@@ -659,11 +711,10 @@ class Converter {
     contact.name = values.text("name");
     contact.station = reference(values, "station", {"station"}, "station");
     if (values.has("race")) contact.race = reference(values, "race", {"race"}, "race");
-    contact.radial_clearance_m = values.number("clearance", Bound::Positive, "a radial clearance");
-    contact.contact_stiffness = values.number("stiffness", Bound::Positive, "a contact stiffness");
-    contact.contact_damping_N_s_m = values.number("damping", Bound::NonNegative);
-    contact.hunt_crossley_damping_s_m =
-        values.number("hunt_crossley_damping", Bound::NonNegative, "a Hunt-Crossley damping");
+    contact.radial_clearance_m = values.number("clearance");
+    contact.contact_stiffness = values.number("stiffness");
+    contact.contact_damping_N_s_m = values.number("damping");
+    contact.hunt_crossley_damping_s_m = values.number("hunt_crossley_damping");
 
     const std::string law = values.choice("law");
     contact.normal_law = fromKeyword(law, kNormalForceLaws);
@@ -673,11 +724,7 @@ class Converter {
         throw values.error("exponent", "attribute 'exponent' is " + exponent.as_written +
                                            " but law is linear; expected exponent 1 for the "
                                            "linear law (or law=\"hertz\" for n != 1)");
-      // n < 1 gives an infinite stiffness dN/dd at first touch.
-      if (exponent.value_si < 1.0)
-        throw values.error("exponent", "attribute 'exponent' is " + exponent.as_written +
-                                           "; expected a contact exponent >= 1");
-      contact.hertz_exponent = exponent.value_si;
+      contact.hertz_exponent = values.number("exponent");
     } else {
       contact.hertz_exponent = law == "linear" ? 1.0 : 1.5;
     }
@@ -698,22 +745,25 @@ class Converter {
         if (!values.has(coefficient))
           throw values.error(coefficient, std::string("is missing attribute '") + coefficient +
                                               "' (required unless friction=\"none\"); expected a "
-                                              "friction coefficient >= 0");
+                                              "friction coefficient " +
+                                              values.rangeText(coefficient));
     }
     if (values.has("static_friction"))
-      contact.static_friction = values.number("static_friction", Bound::NonNegative, "a friction coefficient");
+      contact.static_friction = values.number("static_friction");
     if (values.has("kinetic_friction"))
-      contact.kinetic_friction = values.number("kinetic_friction", Bound::NonNegative, "a friction coefficient");
-    if (contact.kinetic_friction > contact.static_friction)
+      contact.kinetic_friction = values.number("kinetic_friction");
+    // Both laws move the friction limit from mu_s down to mu_d as slip sets
+    // in; with friction="none" a lone coefficient is unused, not wrong.
+    if (values.has("static_friction") && values.has("kinetic_friction") &&
+        contact.kinetic_friction > contact.static_friction)
       throw values.error("kinetic_friction",
                          "attribute 'kinetic_friction' is " + values.quantity("kinetic_friction").as_written +
                              ", greater than static_friction " + trim(values.text("static_friction")) +
                              "; expected kinetic friction <= static friction");
-    contact.stick_stiffness_N_m = values.number("stick_stiffness", Bound::Positive);
-    // ds/dt divides by the bristle damping.
-    contact.stick_damping_N_s_m = values.number("stick_damping", Bound::Positive);
-    contact.slip_transition_time_s = values.number("slip_transition_time", Bound::Positive);
-    contact.stribeck_velocity_m_s = values.number("stribeck_velocity", Bound::Positive);
+    contact.stick_stiffness_N_m = values.number("stick_stiffness");
+    contact.stick_damping_N_s_m = values.number("stick_damping");
+    contact.slip_transition_time_s = values.number("slip_transition_time");
+    contact.stribeck_velocity_m_s = values.number("stribeck_velocity");
     contact.source_line = values.line();
     return contact;
   }
@@ -723,12 +773,12 @@ class Converter {
     RaceSupportDescription support;
     support.name = values.text("name");
     support.race = reference(values, "race", {"race"}, "race");
-    support.stiffness_N_m = values.number("stiffness", Bound::NonNegative);
-    support.damping_N_s_m = values.number("damping", Bound::NonNegative);
-    support.torsional_damping_N_m_s_rad = values.number("torsional_damping", Bound::NonNegative);
-    support.drag_coefficient = values.number("drag_coefficient", Bound::NonNegative, "a drag coefficient");
+    support.stiffness_N_m = values.number("stiffness");
+    support.damping_N_s_m = values.number("damping");
+    support.torsional_damping_N_m_s_rad = values.number("torsional_damping");
+    support.drag_coefficient = values.number("drag_coefficient");
     if (values.has("drag_radius")) {
-      support.drag_radius_m = values.number("drag_radius", Bound::Positive, "a drag radius");
+      support.drag_radius_m = values.number("drag_radius");
     } else {
       const auto contact = std::find_if(model.ring_contacts.begin(), model.ring_contacts.end(),
                                         [&](const RingContactDescription& c) { return c.race == support.race; });
@@ -750,7 +800,7 @@ class Converter {
     static const std::vector<std::string> force_elements = {
         "magnetic_bearing", "fluid_film_bearing", "shaft", "race_support", "ring_contact"};
     FailureEvent failure;
-    failure.time_s = values.number("time", Bound::NonNegative, "a failure time");
+    failure.time_s = values.number("time");
     failure.elements = values.names("elements");
     for (const auto& name : failure.elements) reference(values, "elements", force_elements, "force element", name);
     failure.source_line = values.line();
@@ -759,7 +809,7 @@ class Converter {
 
   StatePerturbation readPerturbation(const ElementValues& values) const {
     StatePerturbation perturbation;
-    perturbation.time_s = values.number("time", Bound::NonNegative, "a perturbation time");
+    perturbation.time_s = values.number("time");
     perturbation.body = reference(values, "body", {"station", "race"}, "station or race");
     perturbation.dx_m = values.number("dx");
     perturbation.dy_m = values.number("dy");
@@ -769,18 +819,69 @@ class Converter {
 
   static SimulationSettings readSimulation(const ElementValues& values) {
     SimulationSettings simulation;
-    simulation.end_time_s = values.number("end_time", Bound::Positive, "an end time");
-    simulation.output_interval_s = values.number("output_interval", Bound::Positive, "an output interval");
+    simulation.end_time_s = values.number("end_time");
+    simulation.output_interval_s = values.number("output_interval");
     if (simulation.output_interval_s > simulation.end_time_s)
       throw values.error("output_interval",
                          "attribute 'output_interval' is " + values.quantity("output_interval").as_written +
                              ", longer than end_time " + values.quantity("end_time").as_written +
                              "; expected output_interval <= end_time");
-    simulation.integrator = fromKeyword(values.choice("integrator"), kIntegratorKinds);
-    simulation.accuracy = values.number("accuracy", Bound::Positive, "an accuracy");
-    simulation.fixed_step_s = values.number("step", Bound::Positive, "a step");
+    const std::string integrator = values.choice("integrator");
+    simulation.integrator = fromKeyword(integrator, kIntegratorKinds);
+    simulation.accuracy = values.number("accuracy");
+    simulation.fixed_step_s = values.number("step");
+    // Both engines end a step at every output time, so a fixed step longer
+    // than the output interval is silently cut to the interval: the run
+    // would not use the step the model states. Equal is one step per sample.
+    if (isFixedStep(simulation.integrator) && simulation.fixed_step_s > simulation.output_interval_s)
+      throw values.error("step", "attribute 'step' is " + values.quantity("step").as_written +
+                                     ", longer than output_interval " +
+                                     values.quantity("output_interval").as_written +
+                                     "; expected step <= output_interval for the fixed-step "
+                                     "integrator " + integrator);
     simulation.source_line = values.line();
     return simulation;
+  }
+
+  static bool isFixedStep(IntegratorKind kind) {
+    return kind == IntegratorKind::RungeKutta3Fixed || kind == IntegratorKind::RungeKuttaMersonFixed ||
+           kind == IntegratorKind::RungeKutta4Fixed;
+  }
+
+  /// Refuses a run whose output would not fit in memory, before any engine
+  /// reserves it. Both engines store end_time / output_interval + 1 samples
+  /// (one more when end_time is off the grid).
+  void checkOutputSize(const ModelDescription& model, const std::string& source_file) const {
+    const SimulationSettings& simulation = model.simulation;
+    const double samples = std::ceil(simulation.end_time_s / simulation.output_interval_s - 1e-9) + 1;
+    const double sample_bytes = outputSampleBytes(model.stations.size(), model.races.size(),
+                                                  model.ring_contacts.size());
+    const double bytes = samples * sample_bytes;
+    if (samples <= kMaxOutputSamples && bytes <= kMaxOutputBytes) return;
+
+    const RawElement* element = nullptr;
+    for (const auto& candidate : flat_.elements)
+      if (candidate.schema->name == "simulation") element = &candidate;
+    const std::string settings = "end_time " + formatSi(simulation.end_time_s, "s") +
+                                 " with output_interval " +
+                                 formatSi(simulation.output_interval_s, "s") + " gives " +
+                                 formatSi(samples, "") + " output samples";
+    const std::string remedy = "; raise output_interval or lower end_time";
+    std::string message;
+    if (samples > kMaxOutputSamples) {
+      message = settings + "; expected at most " + formatSi(kMaxOutputSamples, "") + " samples" + remedy;
+    } else {
+      message = settings + " of about " + formatSi(sample_bytes, "bytes") + " each (stations " +
+                std::to_string(model.stations.size()) + ", races " +
+                std::to_string(model.races.size()) + ", ring contacts " +
+                std::to_string(model.ring_contacts.size()) + "), " +
+                formatSi(bytes / kGiB, "GiB") + "; expected at most " +
+                formatSi(kMaxOutputBytes / kGiB, "GiB") + " of output" + remedy;
+    }
+    if (!element)
+      throw ModelError(source_file, 0, "the default <simulation> " + message);
+    const ElementValues values(*element);
+    throw values.error(element->find("output_interval") ? "output_interval" : "end_time", message);
   }
 
   const FlatModel& flat_;
@@ -803,16 +904,16 @@ ModelDescription resolveAndConvert(FlatModel& flat, const std::string& source_fi
 ParameterOverride parseParameterOverride(const std::string& text) {
   const auto equals = text.find('=');
   if (equals == std::string::npos)
-    throw ModelError(kCommandLine, 0,
-                     "--set '" + text + "' has no '='; expected path=value, e.g. aux1.stiffness=5e7");
+    throw OverrideSyntaxError("--set '" + text +
+                              "' has no '='; expected path=value, e.g. aux1.stiffness=5e7");
   ParameterOverride result{trim(text.substr(0, equals)), trim(text.substr(equals + 1))};
   const auto dot = result.path.find('.');
   if (result.path.empty() || dot == std::string::npos || dot == 0 || dot + 1 == result.path.size())
-    throw ModelError(kCommandLine, 0,
-                     "--set '" + text + "' has path '" + result.path +
-                         "'; expected element.attribute, e.g. aux1.stiffness or simulation.end_time");
+    throw OverrideSyntaxError("--set '" + text + "' has path '" + result.path +
+                              "'; expected element.attribute, e.g. aux1.stiffness or "
+                              "simulation.end_time");
   if (result.value.empty())
-    throw ModelError(kCommandLine, 0, "--set '" + text + "' has an empty value; expected path=value");
+    throw OverrideSyntaxError("--set '" + text + "' has an empty value; expected path=value");
   return result;
 }
 

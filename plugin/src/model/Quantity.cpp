@@ -65,6 +65,26 @@ std::string trim(const std::string& text) {
   return text.substr(first, last - first + 1);
 }
 
+// Every value the engines see must be an ordinary double: an overflow to
+// infinity turns forces into inf/nan at the first evaluation, and a
+// subnormal value has lost precision and makes every product with it slow
+// (and nearly always is a unit typo). Zero stays allowed; ranges decide it.
+Quantity checkedNormal(const Quantity& quantity, const std::string& text,
+                       const QuantityDimension& dimension) {
+  const std::string si = dimension.si_unit.empty() ? "" : " in " + dimension.si_unit;
+  switch (std::fpclassify(quantity.value_si)) {
+    case FP_INFINITE:
+    case FP_NAN:
+      throw QuantityError("is '" + text + "', which overflows to infinity" + si +
+                          "; expected a finite number (magnitude below 1.8e308" + si + ")");
+    case FP_SUBNORMAL:
+      throw QuantityError("is '" + text + "', which is a subnormal number" + si +
+                          " (too small to hold full precision); expected 0 or a magnitude of at " +
+                          "least 2.2e-308" + si);
+    default: return quantity;
+  }
+}
+
 }  // namespace
 
 const std::vector<QuantityDimension>& allQuantityDimensions() {
@@ -99,12 +119,16 @@ Quantity parseQuantity(const std::string& raw_text, QuantityKind kind) {
   if (text.empty()) throw QuantityError("is empty; expected " + dimension.phrase);
 
   // from_chars is locale-independent (strtod would read "1,5" in some
-  // locales) and rejects hex; it does not take a leading '+', so skip one.
+  // locales) and rejects hex; it does not take a leading '+', so skip one
+  // (but only one: "+-3" is not a number).
   const char* begin = text.data();
   const char* end = text.data() + text.size();
-  if (*begin == '+') ++begin;
+  if (*begin == '+' && begin + 1 != end && begin[1] != '-' && begin[1] != '+') ++begin;
   double value = 0;
   const auto [number_end, error] = std::from_chars(begin, end, value);
+  if (error == std::errc::result_out_of_range)
+    throw QuantityError("is '" + text + "', which is outside the range of a double (magnitude " +
+                        "from 2.2e-308 to 1.8e308, or 0); expected " + dimension.phrase);
   if (error != std::errc() || number_end == begin)
     throw QuantityError("is '" + text + "', which is not a number; expected " + dimension.phrase +
                         (dimension.units.empty() ? "" : " (optionally with a unit: " +
@@ -117,13 +141,13 @@ Quantity parseQuantity(const std::string& raw_text, QuantityKind kind) {
   if (unit.empty()) {
     result.value_si = value;
     result.as_written = dimension.si_unit.empty() ? text : text + " " + dimension.si_unit;
-    return result;
+    return checkedNormal(result, text, dimension);
   }
   for (const auto& accepted : dimension.units)
     if (accepted.suffix == unit) {
       result.value_si = value * accepted.to_si;
       result.as_written = text;
-      return result;
+      return checkedNormal(result, text, dimension);
     }
 
   if (dimension.units.empty()) {

@@ -33,15 +33,29 @@ struct ParameterOverride {
   std::string value;
 };
 
-/// Parses "path=value"; throws ModelError(source "command line", line 0).
+/// A "--set" text that is not of the form element.attribute=value (no '=',
+/// an empty path or value, a path without '.'): a command-line usage error,
+/// found without looking at any model. An override of the right form that
+/// the model rejects (unknown element or attribute, bad value) is a
+/// ModelError located at "command line" instead.
+class OverrideSyntaxError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Parses "path=value", trimming both; throws OverrideSyntaxError.
 ParameterOverride parseParameterOverride(const std::string& text);
 
 /// Reads, resolves includes of, applies overrides to, and validates a model.
-/// Throws ModelError on any problem; never returns a partial model.
+/// Throws ModelError on any problem; never returns a partial model. The model
+/// file and every included file must be regular files of at most
+/// kMaxModelFileBytes (ModelSchema.h): devices, FIFOs and directories are
+/// refused before they are opened.
 ModelDescription readModelFile(const std::string& path,
                                const std::vector<ParameterOverride>& overrides = {});
-/// The same for XML text; source_name stands for the file in messages and
-/// relative includes resolve against the working directory.
+/// The same for XML text of at most kMaxModelFileBytes; source_name stands
+/// for the file in messages and relative includes resolve against the
+/// working directory.
 ModelDescription readModelString(const std::string& xml, const std::string& source_name,
                                  const std::vector<ParameterOverride>& overrides = {});
 

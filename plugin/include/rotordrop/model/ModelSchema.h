@@ -1,9 +1,10 @@
 #pragma once
 // The one table of the model file format: every element, every attribute, its
-// kind, whether it is required and its default. The reader accepts exactly
-// what is listed here, and a test checks docs/model-format.md against it, so
-// the parser and the documentation cannot drift apart.
+// kind, whether it is required, its default and its valid range. The reader
+// accepts exactly what is listed here, and a test checks docs/model-format.md
+// against it, so the parser and the documentation cannot drift apart.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,44 @@ namespace rotordrop {
 
 /// The model format version this reader understands (<rotordrop format="1">).
 constexpr int kModelFormatVersion = 1;
+
+/// Largest model or include file the reader reads, and largest model text
+/// readModelString takes. The paper rig is 4.6 kB; 4 MiB leaves room for
+/// generated models with thousands of stations and still bounds the memory a
+/// wrong path (a device, a log file) can make the reader use.
+constexpr std::uintmax_t kMaxModelFileBytes = 4u * 1024u * 1024u;
+
+/// Limits on what a run will store, checked by the reader before any run so
+/// that a typo in end_time or output_interval is a model error instead of a
+/// std::bad_alloc (or swapping) after the run has started. The paper's run
+/// stores 3001 samples of about 0.5 kB; 5e7 samples is a 1 ns grid over
+/// 50 ms, and 2 GiB a quarter of a small workstation.
+constexpr double kMaxOutputSamples = 5e7;
+constexpr double kMaxOutputBytes = 2.0 * 1024 * 1024 * 1024;
+
+/// Estimated bytes of one output sample in memory: the time, x, y and spin
+/// per station and race, four doubles per contact, the three std::vector
+/// headers of a sample and one heap block (with its allocator header) per
+/// non-empty vector; within a few per cent of what glibc allocates for a
+/// TrajectorySample (tests/model/ValueLimitsTest.cpp measures it).
+double outputSampleBytes(std::size_t station_count, std::size_t race_count,
+                         std::size_t contact_count);
+
+/// The interval of valid values of a numeric attribute, in SI units after
+/// unit conversion. Unbounded sides have kind None.
+struct ValueRange {
+  enum class Bound { None, Inclusive, Exclusive };
+  Bound lower_kind = Bound::None;
+  double lower = 0;
+  Bound upper_kind = Bound::None;
+  double upper = 0;
+
+  bool contains(double value_si) const;
+  /// "> 0", ">= 0", "in (0, 1)", "in [1, 3]", or "any" for no bound; the text
+  /// messages and docs/model-format.md use.
+  std::string text() const;
+  bool unbounded() const { return lower_kind == Bound::None && upper_kind == Bound::None; }
+};
 
 struct AttributeSchema {
   std::string name;
@@ -26,6 +65,11 @@ struct AttributeSchema {
   std::string default_note;
   /// For QuantityKind::Choice: the accepted words, the first is the default.
   std::vector<std::string> choices;
+  /// For numeric kinds: the values the reader accepts.
+  ValueRange range;
+  /// For numeric kinds, what the value is in a range message ("a radial
+  /// clearance"); empty: the phrase of its dimension ("a length").
+  std::string phrase;
   std::string doc;
 };
 

@@ -74,8 +74,10 @@ struct Quantity {
 };
 
 /// Parses "<number>[whitespace]<unit>" for a numeric kind. Throws
-/// QuantityError for a non-number, a non-finite number, an unknown unit or a
-/// unit of another kind (naming the allowed units).
+/// QuantityError for a non-number, a number outside the range of a double, an
+/// unknown unit or a unit of another kind (naming the allowed units), and for
+/// a value that is not finite or is subnormal after conversion to SI
+/// ("1e303 N/um", "1e-320"); zero is accepted.
 Quantity parseQuantity(const std::string& text, QuantityKind kind);
 
 /// "m, mm, um, µm": the accepted suffixes of a numeric kind, for messages.

@@ -1,0 +1,339 @@
+// Numbers the engines would choke on are refused by the reader, at the
+// attribute's file:line: values that overflow or become subnormal in SI,
+// values outside the ranges of the schema table, settings that Simbody
+// cannot integrate, and output grids that would not fit in memory.
+
+#include <gtest/gtest.h>
+#include <malloc.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rotordrop/model/ModelReader.h"
+#include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/trajectory/Trajectory.h"
+
+namespace rotordrop {
+namespace {
+
+// Lines 1-4, the lines under test from line 5 (as in ModelErrorTest).
+std::string inlineModel(const std::vector<std::string>& lines) {
+  std::string xml =
+      "<rotordrop format=\"1\" title=\"inline\">\n"
+      "<station name=\"A\" mass=\"1\" polar_inertia=\"0.1\" shaft_radius=\"0.05\"/>\n"
+      "<station name=\"B\" mass=\"1\" polar_inertia=\"0.1\" shaft_radius=\"0.05\"/>\n"
+      "<race name=\"R\" mass=\"1\" polar_inertia=\"0.01\"/>\n";
+  for (const auto& line : lines) xml += line + "\n";
+  return xml + "</rotordrop>\n";
+}
+
+struct Failure {
+  bool thrown = false;
+  int line = -1;
+  std::string message;
+};
+
+Failure readFailure(const std::string& xml) {
+  Failure failure;
+  try {
+    readModelString(xml, "inline.xml");
+  } catch (const ModelError& error) {
+    failure = {true, error.line(), error.message()};
+  }
+  return failure;
+}
+
+void expectError(const std::vector<std::string>& lines, int line, const std::string& message) {
+  const Failure failure = readFailure(inlineModel(lines));
+  ASSERT_TRUE(failure.thrown) << "accepted: " << lines.front();
+  EXPECT_EQ(failure.line, line) << lines.front();
+  EXPECT_EQ(failure.message, message);
+}
+
+void expectAccepted(const std::vector<std::string>& lines) {
+  const Failure failure = readFailure(inlineModel(lines));
+  EXPECT_FALSE(failure.thrown) << lines.front() << ": " << failure.message;
+}
+
+// --- finite, normal numbers ---------------------------------------------
+
+TEST(FiniteNormalNumbers, OverflowAfterUnitScalingIsRefused) {
+  // 1e303 N/um = 1e309 N/m, beyond the largest double.
+  expectError({"<magnetic_bearing name=\"m\" station=\"A\" stiffness=\"1e303 N/um\"/>"}, 5,
+              "<magnetic_bearing name=\"m\"> attribute 'stiffness' is '1e303 N/um', which overflows "
+              "to infinity in N/m; expected a finite number (magnitude below 1.8e308 in N/m)");
+}
+
+TEST(FiniteNormalNumbers, NumbersBeyondTheRangeOfADoubleAreNotCalledNonNumbers) {
+  expectError({"<station name=\"C\" mass=\"1e400\" polar_inertia=\"0.1\" shaft_radius=\"0.05\"/>"}, 5,
+              "<station name=\"C\"> attribute 'mass' is '1e400', which is outside the range of a "
+              "double (magnitude from 2.2e-308 to 1.8e308, or 0); expected a mass");
+}
+
+TEST(FiniteNormalNumbers, SubnormalValuesAreRefused) {
+  expectError({"<station name=\"C\" mass=\"1e-320\" polar_inertia=\"0.1\" shaft_radius=\"0.05\"/>"}, 5,
+              "<station name=\"C\"> attribute 'mass' is '1e-320', which is a subnormal number in kg "
+              "(too small to hold full precision); expected 0 or a magnitude of at least 2.2e-308 "
+              "in kg");
+  // Normal as written, subnormal in SI: 1e-305 um = 1e-311 m.
+  expectError({"<station name=\"C\" mass=\"1\" polar_inertia=\"0.1\" shaft_radius=\"0.05\" "
+               "unbalance=\"1e-305 um\"/>"},
+              5,
+              "<station name=\"C\"> attribute 'unbalance' is '1e-305 um', which is a subnormal "
+              "number in m (too small to hold full precision); expected 0 or a magnitude of at "
+              "least 2.2e-308 in m");
+  // Negative subnormals too, where any sign is allowed.
+  const Failure failure = readFailure(inlineModel({"<gravity y=\"-4e-310\"/>"}));
+  ASSERT_TRUE(failure.thrown);
+  EXPECT_NE(failure.message.find("subnormal"), std::string::npos) << failure.message;
+}
+
+TEST(FiniteNormalNumbers, ZeroStaysAllowedWhereTheRangeAllows) {
+  expectAccepted({"<station name=\"C\" mass=\"1\" polar_inertia=\"0.1\" shaft_radius=\"0.05\" "
+                  "unbalance=\"0 um\" spin=\"-0 rpm\"/>",
+                  "<magnetic_bearing name=\"m\" station=\"A\" stiffness=\"0\" damping=\"0.0 N*s/m\"/>",
+                  "<failure time=\"0\" elements=\"m\"/>", "<gravity x=\"0\" y=\"0e5\"/>"});
+  // The smallest normal double is still a number.
+  expectAccepted({"<gravity y=\"2.2250738585072014e-308\"/>"});
+}
+
+// --- ranges of the schema table -------------------------------------------
+
+TEST(Ranges, AccuracyMustBeBelowOne) {
+  // Simbody's integrators abort on an accuracy >= 1.
+  expectError({"<simulation accuracy=\"1\"/>"}, 5,
+              "<simulation> attribute 'accuracy' is 1; expected an accuracy in (0, 1)");
+  expectError({"<simulation accuracy=\"0\"/>"}, 5,
+              "<simulation> attribute 'accuracy' is 0; expected an accuracy in (0, 1)");
+  expectAccepted({"<simulation accuracy=\"0.01\"/>"});
+}
+
+TEST(Ranges, FixedStepMustNotExceedTheOutputInterval) {
+  // Each step ends at the next output time, so a longer step would silently
+  // be the output interval.
+  expectError({"<simulation integrator=\"rk3\" output_interval=\"1e-5\"", "step=\"2e-5\"/>"}, 6,
+              "<simulation> attribute 'step' is 2e-5 s, longer than output_interval 1e-5 s; "
+              "expected step <= output_interval for the fixed-step integrator rk3");
+  for (const char* integrator : {"rk-merson-fixed", "rk4"})
+    EXPECT_TRUE(readFailure(inlineModel({std::string("<simulation integrator=\"") + integrator +
+                                         "\" output_interval=\"0.1 ms\" step=\"0.2 ms\"/>"}))
+                    .thrown)
+        << integrator;
+  // One step per sample works; adaptive integrators ignore the step.
+  expectAccepted({"<simulation integrator=\"rk3\" output_interval=\"1e-5\" step=\"1e-5\"/>"});
+  expectAccepted({"<simulation integrator=\"rk-merson\" output_interval=\"1e-5\" step=\"1e-3\"/>"});
+  expectAccepted({"<simulation integrator=\"dormand-prince\" output_interval=\"1e-5\" step=\"1e-3\"/>"});
+}
+
+TEST(Ranges, ContactExponentAndFrictionHaveUpperBounds) {
+  const std::string head = "<ring_contact name=\"c\" station=\"A\" race=\"R\" clearance=\"1 mm\" stiffness=\"1e10\" ";
+  expectError({head + "law=\"hertz\" exponent=\"3.5\" friction=\"none\"/>"}, 5,
+              "<ring_contact name=\"c\"> attribute 'exponent' is 3.5; expected a contact exponent in "
+              "[1, 3]");
+  expectError({head + "static_friction=\"5\" kinetic_friction=\"0.2\"/>"}, 5,
+              "<ring_contact name=\"c\"> attribute 'static_friction' is 5; expected a friction "
+              "coefficient in [0, 2]");
+  expectAccepted({head + "law=\"hertz\" exponent=\"3\" static_friction=\"2\" kinetic_friction=\"0\"/>"});
+}
+
+TEST(Ranges, LoneKineticFrictionWithoutFrictionIsUnusedNotWrong) {
+  expectAccepted({"<ring_contact name=\"c\" station=\"A\" race=\"R\" clearance=\"1 mm\" "
+                  "stiffness=\"1e10\" friction=\"none\" kinetic_friction=\"0.2\"/>"});
+}
+
+// A model with every element and every attribute written out, so that each
+// range can be probed by replacing one value. Values are SI without suffix
+// so any number can be substituted.
+using Attributes = std::vector<std::pair<std::string, std::string>>;
+const std::vector<std::pair<std::string, Attributes>> kEveryAttribute = {
+    {"gravity", {{"x", "9.81"}, {"y", "0"}}},
+    {"station", {{"name", "S"}, {"mass", "1"}, {"polar_inertia", "0.1"}, {"unbalance", "1e-6"},
+                 {"shaft_radius", "0.05"}, {"spin", "100"}}},
+    {"station", {{"name", "T"}, {"mass", "1"}, {"polar_inertia", "0.1"}, {"shaft_radius", "0.05"}}},
+    {"race", {{"name", "R"}, {"mass", "1"}, {"polar_inertia", "0.01"}, {"spin", "0"}}},
+    {"shaft", {{"name", "sh"}, {"stations", "S T"}, {"bending_stiffness", "1e7"}, {"bending_damping", "10"},
+               {"torsional_stiffness", "1e5"}, {"torsional_damping", "1"}}},
+    {"magnetic_bearing", {{"name", "m"}, {"station", "S"}, {"stiffness", "1e7"}, {"damping", "100"}}},
+    {"fluid_film_bearing", {{"name", "f"}, {"station", "T"}, {"kxx", "1e8"}, {"kxy", "1e6"}, {"kyx", "-1e6"},
+                            {"kyy", "1e8"}, {"cxx", "1e4"}, {"cxy", "10"}, {"cyx", "-10"}, {"cyy", "1e4"}}},
+    {"race_support", {{"name", "rs"}, {"race", "R"}, {"stiffness", "1e7"}, {"damping", "200"},
+                      {"torsional_damping", "1e-4"}, {"drag_coefficient", "0.002"}, {"drag_radius", "0.05"}}},
+    {"ring_contact", {{"name", "c"}, {"station", "S"}, {"race", "R"}, {"clearance", "2e-4"}, {"stiffness", "1e10"},
+                      {"damping", "100"}, {"law", "hertz"}, {"exponent", "1.5"}, {"hunt_crossley_damping", "0"},
+                      {"friction", "stick-slip"}, {"static_friction", "0.5"}, {"kinetic_friction", "0.2"},
+                      {"stick_stiffness", "1e8"}, {"stick_damping", "3e4"}, {"slip_transition_time", "1e-4"},
+                      {"stribeck_velocity", "0.01"}}},
+    {"failure", {{"time", "0.05"}, {"elements", "m"}}},
+    {"perturbation", {{"time", "0.06"}, {"body", "T"}, {"dx", "1e-6"}, {"dy", "0"}}},
+    {"simulation", {{"end_time", "0.1"}, {"output_interval", "1e-4"}, {"integrator", "rk-merson"},
+                    {"accuracy", "1e-6"}, {"step", "1e-5"}}},
+};
+
+/// The full model, with element `element`'s attribute `attribute` set to
+/// `value`; that element is on line `kProbedLine`.
+constexpr int kProbedLine = 2;
+std::string everyAttributeModel(std::size_t element, const std::string& attribute,
+                                const std::string& value) {
+  std::string xml = "<rotordrop format=\"1\">\n";
+  // The probed element first, so that its line is known.
+  std::vector<std::size_t> order{element};
+  for (std::size_t i = 0; i < kEveryAttribute.size(); ++i)
+    if (i != element) order.push_back(i);
+  for (const std::size_t i : order) {
+    xml += "<" + kEveryAttribute[i].first;
+    for (const auto& [name, written] : kEveryAttribute[i].second)
+      xml += " " + name + "=\"" + (i == element && name == attribute ? value : written) + "\"";
+    xml += "/>\n";
+  }
+  return xml + "</rotordrop>\n";
+}
+
+std::string asText(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+TEST(Ranges, TheFullModelIsValidAndWritesEveryAttributeOfTheSchema) {
+  EXPECT_NO_THROW(readModelString(everyAttributeModel(0, "", ""), "full.xml"));
+  for (const auto& schema : modelSchema()) {
+    if (schema.name == "rotordrop" || schema.name == "include" || schema.name == "set") continue;
+    for (const auto& attribute : schema.attributes) {
+      bool written = false;
+      for (const auto& [element, attributes] : kEveryAttribute)
+        for (const auto& [name, value] : attributes)
+          written = written || (element == schema.name && name == attribute.name);
+      EXPECT_TRUE(written) << schema.name << "." << attribute.name << " is not in the full model";
+    }
+  }
+}
+
+// Every bound the table declares is enforced by the reader: a value just
+// outside is refused at the attribute with the range in the message, the
+// bound itself is accepted when inclusive. This fails for an attribute the
+// reader reads without its range.
+TEST(Ranges, EveryBoundOfTheSchemaTableIsEnforced) {
+  using Bound = ValueRange::Bound;
+  int probed = 0;
+  for (std::size_t i = 0; i < kEveryAttribute.size(); ++i) {
+    const ElementSchema& schema = *findElementSchema(kEveryAttribute[i].first);
+    for (const auto& [written_name, written_value] : kEveryAttribute[i].second) {
+      const AttributeSchema& attribute = *schema.attribute(written_name);
+      if (!isNumericKind(attribute.kind)) continue;
+      const ValueRange& range = attribute.range;
+      std::vector<std::pair<double, bool>> probes;  // value, accepted
+      if (range.lower_kind != Bound::None) {
+        probes.push_back({range.lower - std::max(1.0, std::fabs(range.lower)) * 0.5, false});
+        probes.push_back({range.lower, range.lower_kind == Bound::Inclusive});
+      }
+      if (range.upper_kind != Bound::None) {
+        probes.push_back({range.upper + std::max(1.0, std::fabs(range.upper)) * 0.5, false});
+        probes.push_back({range.upper, range.upper_kind == Bound::Inclusive});
+      }
+      for (const auto& [value, accepted] : probes) {
+        const std::string what = schema.name + "." + attribute.name + " = " + asText(value);
+        ++probed;
+        try {
+          readModelString(everyAttributeModel(i, attribute.name, asText(value)), "full.xml");
+          EXPECT_TRUE(accepted) << what << " was accepted";
+        } catch (const ModelError& error) {
+          if (accepted) {
+            // An inclusive bound may still break a cross-check (kinetic
+            // friction 2 > static 0.5): then the message must not be the range's.
+            EXPECT_EQ(error.message().find(range.text()), std::string::npos) << what << ": " << error.what();
+            continue;
+          }
+          EXPECT_EQ(error.line(), kProbedLine) << what;
+          EXPECT_NE(error.message().find("attribute '" + attribute.name + "'"), std::string::npos)
+              << what << ": " << error.what();
+          EXPECT_NE(error.message().find("expected "), std::string::npos) << error.what();
+          EXPECT_NE(error.message().find(" " + range.text()), std::string::npos) << what << ": " << error.what();
+        }
+      }
+    }
+  }
+  EXPECT_GT(probed, 60);
+}
+
+TEST(Ranges, RangesARotordynamicistExpects) {
+  // Typed from physics, not from the table: a massless body, a zero
+  // clearance, negative stiffness or damping, an accuracy of 1, a Hertz
+  // exponent below 1 and negative friction are all refused.
+  const auto range = [](const std::string& element, const std::string& attribute) {
+    return findElementSchema(element)->attribute(attribute)->range.text();
+  };
+  EXPECT_EQ(range("station", "mass"), "> 0");
+  EXPECT_EQ(range("race", "polar_inertia"), "> 0");
+  EXPECT_EQ(range("ring_contact", "clearance"), "> 0");
+  EXPECT_EQ(range("race_support", "stiffness"), ">= 0");
+  EXPECT_EQ(range("shaft", "bending_damping"), ">= 0");
+  EXPECT_EQ(range("fluid_film_bearing", "kxy"), "any");
+  EXPECT_EQ(range("simulation", "accuracy"), "in (0, 1)");
+  EXPECT_EQ(range("simulation", "step"), "> 0");
+  EXPECT_EQ(range("simulation", "output_interval"), "> 0");
+  EXPECT_EQ(range("simulation", "end_time"), "> 0");
+  EXPECT_EQ(range("ring_contact", "exponent"), "in [1, 3]");
+  EXPECT_EQ(range("ring_contact", "kinetic_friction"), "in [0, 2]");
+  EXPECT_EQ(range("station", "spin"), "any");
+}
+
+// --- output size ----------------------------------------------------------
+
+TEST(OutputSize, AnEndTimeOfABillionSecondsIsRefusedBeforeTheRun) {
+  // Was std::bad_alloc when the engine reserved 1e13 samples.
+  expectError({"<simulation end_time=\"1e9\"/>"}, 5,
+              "<simulation> end_time 1e9 s with output_interval 0.0001 s gives 1e13 output "
+              "samples; expected at most 5e7 samples; raise output_interval or lower end_time");
+}
+
+TEST(OutputSize, ANanosecondOutputIntervalIsRefusedAtTheInterval) {
+  // 0.3 s / 1e-9 s: 3e8 samples, which reserved 24 GB for the paper rig.
+  expectError({"<simulation", "output_interval=\"1e-9\"/>"}, 6,
+              "<simulation> end_time 0.3 s with output_interval 1e-9 s gives 3e8 output samples; "
+              "expected at most 5e7 samples; raise output_interval or lower end_time");
+}
+
+TEST(OutputSize, MemoryIsLimitedToo) {
+  // The inline model's sample: time + 3 doubles for each of 2 stations and
+  // 1 race, three vector headers of 3 pointers, two heap blocks with a
+  // 16-byte malloc header each.
+  const double sample_bytes = 8 * (1 + 3 * 3) + 3 * 24 + 2 * 16;
+  ASSERT_EQ(outputSampleBytes(2, 1, 0), sample_bytes);
+  // 2e7 + 1 samples (fewer than 5e7) of 184 bytes: 3.43 GiB > 2 GiB.
+  expectError({"<simulation end_time=\"1\" output_interval=\"5e-8\"/>"}, 5,
+              "<simulation> end_time 1 s with output_interval 5e-8 s gives 2e7 output samples of "
+              "about 184 bytes each (stations 2, races 1, ring contacts 0), 3.43 GiB; expected at "
+              "most 2 GiB of output; raise output_interval or lower end_time");
+  // 1e7 + 1 samples: 1.71 GiB.
+  expectAccepted({"<simulation end_time=\"1\" output_interval=\"1e-7\"/>"});
+}
+
+TEST(OutputSize, ASetOnTheCommandLineIsReportedThere) {
+  try {
+    readModelString(inlineModel({}), "inline.xml", {{"simulation.end_time", "1e9"}});
+    FAIL() << "accepted";
+  } catch (const ModelError& error) {
+    EXPECT_EQ(error.file(), "command line");
+  }
+}
+
+TEST(OutputSize, TheEstimateMatchesWhatATrajectoryAllocates) {
+  // The paper rig's shape: 3 stations, 2 races, 3 contacts.
+  constexpr int kSamples = 20000;
+  const struct mallinfo2 before = mallinfo2();
+  std::vector<TrajectorySample> samples(kSamples);
+  for (auto& sample : samples) {
+    sample.stations.resize(3);
+    sample.races.resize(2);
+    sample.contacts.resize(3);
+  }
+  const struct mallinfo2 after = mallinfo2();
+  const double measured = static_cast<double>(after.uordblks + after.hblkhd - before.uordblks - before.hblkhd) / kSamples;
+  const double estimated = outputSampleBytes(3, 2, 3);
+  EXPECT_NEAR(estimated, measured, 0.1 * measured);
+}
+
+}  // namespace
+}  // namespace rotordrop
