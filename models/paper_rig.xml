@@ -25,7 +25,7 @@
   Units the paper prints wrongly: Cc "200 N/m" is a damping, 200 N*s/m; Cbθ
   "1e-4 N.s/m" damps race spin, so it is 1e-4 N*m*s/rad.
 -->
-<rotordrop format="1" title="Fluid film test rig (paper Table 1): AMBs fail at 0.1 s, journal bearing active, Kb 1e7 N/m, Cb 1000 N*s/m">
+<rotordrop format="1" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="rotordrop-model.xsd" title="Fluid film test rig (paper Table 1): AMBs fail at 0.1 s, journal bearing active, Kb 1e7 N/m, Cb 1000 N*s/m">
   <gravity x="9.81" y="0"/>
 
   <!-- Rotor stations: 14.9 kg each; J 0.083 / 0.149 / 0.083 kg*m^2; the

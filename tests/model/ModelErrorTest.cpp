@@ -469,6 +469,29 @@ TEST(ModelSets, WellFormedOverridesTheModelRejectsStayModelErrors) {
                ModelError);
 }
 
+TEST(ModelErrors, TheRootAcceptsAndIgnoresXmlSchemaInstanceMarkup) {
+  const std::string plain = inlineModel({});
+  const std::string with_schema =
+      "<rotordrop xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\"\n"
+      "           xsi:noNamespaceSchemaLocation=\"../models/rotordrop-model.xsd\"" +
+      plain.substr(std::string("<rotordrop").size());
+  const ModelDescription a = readModelString(plain, "inline.xml");
+  const ModelDescription b = readModelString(with_schema, "inline.xml");
+  EXPECT_EQ(a.title, b.title);
+  EXPECT_EQ(a.stations.size(), b.stations.size());
+  // Only those two: other namespace markup is still an unknown attribute.
+  for (const char* other : {"xmlns=\"urn:x\"", "xsi:schemaLocation=\"a b\""}) {
+    const Failure failure = readFailure("<rotordrop format=\"1\" " + std::string(other) + "/>\n");
+    ASSERT_TRUE(failure.thrown) << other;
+    EXPECT_TRUE(contains(failure.message, "<rotordrop> has unknown attribute")) << failure.message;
+  }
+  // And only on the root.
+  const Failure failure = readFailure(inlineModel(
+      {"<race name=\"C\" mass=\"1\" polar_inertia=\"0.1\" xsi:noNamespaceSchemaLocation=\"x\"/>"}));
+  ASSERT_TRUE(failure.thrown);
+  EXPECT_EQ(failure.line, 5);
+}
+
 // Include tests write small files into a fresh directory.
 class IncludeTest : public ::testing::Test {
  protected:

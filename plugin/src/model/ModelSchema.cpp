@@ -1,5 +1,7 @@
 #include "rotordrop/model/ModelSchema.h"
 
+#include <cctype>
+#include <map>
 #include <sstream>
 
 #include "rotordrop/model/ModelDescription.h"
@@ -89,6 +91,12 @@ AttributeSchema ranged(AttributeSchema attribute, const ValueRange& range,
   return attribute;
 }
 
+AttributeSchema xmlMarkup(std::string name, std::string doc) {
+  AttributeSchema attribute = derived(std::move(name), K::Text, "absent", std::move(doc));
+  attribute.xml_markup = true;
+  return attribute;
+}
+
 std::vector<ElementSchema> buildSchema() {
   std::vector<ElementSchema> schema;
 
@@ -96,7 +104,10 @@ std::vector<ElementSchema> buildSchema() {
       {"rotordrop", false, true,
        {required("format", K::FormatVersion, "model format version; must be 1"),
         derived("title", K::Text, "the included base's title, else empty",
-                "human-readable title; a case's title replaces its base's")},
+                "human-readable title; a case's title replaces its base's"),
+        xmlMarkup("xmlns:xsi", "XML Schema instance namespace, for editors and xmllint; ignored"),
+        xmlMarkup("xsi:noNamespaceSchemaLocation",
+                  "location of rotordrop-model.xsd, for editors and xmllint; ignored")},
        "root element of every model file"});
 
   schema.push_back({"include", false, false,
@@ -324,5 +335,256 @@ const ElementSchema* findElementSchema(const std::string& element_name) {
     if (element.name == element_name) return &element;
   return nullptr;
 }
+
+// ---------------------------------------------------------------------------
+// The XSD.
+
+namespace {
+
+std::string formatNumber(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  // Shortest of the round-tripping forms, so 0.1 is "0.1" and not
+  // "0.10000000000000001".
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::ostringstream shorter;
+    shorter.precision(precision);
+    shorter << value;
+    if (std::stod(shorter.str()) == value) return shorter.str();
+  }
+  return text.str();
+}
+
+std::string xmlEscape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+// XSD regular expressions are implicitly anchored and have no '$' or '^'
+// anchors; these are their metacharacters.
+std::string regexEscape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (std::string("\\|.?*+(){}-[]^").find(c) != std::string::npos) escaped += '\\';
+    escaped += c;
+  }
+  return escaped;
+}
+
+// What std::from_chars accepts (after the reader skips one leading '+'),
+// without inf and nan, which the reader rejects. [0-9] and not \d: \d would
+// also match non-ASCII digits.
+const char* const kExponent = "([eE][+\\-]?[0-9]+)?";
+const char* const kAnyMantissa = "([0-9]+(\\.[0-9]*)?|\\.[0-9]+)";
+// A mantissa with a nonzero digit: the written form of a number > 0.
+const char* const kNonzeroMantissa = "([0-9]*[1-9][0-9]*(\\.[0-9]*)?|[0-9]*\\.[0-9]*[1-9][0-9]*)";
+const char* const kName = "[A-Za-z_][A-Za-z0-9_\\-]*";
+
+std::string kindTypeName(QuantityKind kind) {
+  std::string phrase = quantityDimension(kind).phrase;
+  for (const char* article : {"a ", "an "})
+    if (phrase.rfind(article, 0) == 0) phrase = phrase.substr(std::string(article).size());
+  std::string name;
+  for (const char c : phrase) {
+    if (std::isalnum(static_cast<unsigned char>(c))) name += c;
+    else if (!name.empty() && name.back() != '_') name += '_';
+  }
+  return name;
+}
+
+/// The sign part of a number's pattern for the lower bound of a range: the
+/// XSD can check "not negative" and "not zero" on the written form of a
+/// number with a unit, though not other bounds (those need the unit factor).
+std::string signedMantissa(const ValueRange& range) {
+  const bool lower_zero = range.lower_kind != ValueRange::Bound::None && range.lower == 0;
+  if (lower_zero && range.lower_kind == ValueRange::Bound::Exclusive)
+    return std::string("\\+?") + kNonzeroMantissa;
+  if (lower_zero) return std::string("\\+?") + kAnyMantissa;
+  return std::string("[+\\-]?") + kAnyMantissa;
+}
+
+std::string rangeSuffix(const ValueRange& range) {
+  const bool lower_zero = range.lower_kind != ValueRange::Bound::None && range.lower == 0;
+  if (!lower_zero) return "";
+  return range.lower_kind == ValueRange::Bound::Exclusive ? "_positive" : "_nonnegative";
+}
+
+std::string annotation(const std::string& text, const std::string& indent) {
+  return indent + "<xs:annotation><xs:documentation>" + xmlEscape(text) +
+         "</xs:documentation></xs:annotation>\n";
+}
+
+std::string attributeDocumentation(const AttributeSchema& attribute) {
+  std::string text = attribute.doc;
+  if (isNumericKind(attribute.kind)) {
+    const auto& dimension = quantityDimension(attribute.kind);
+    if (!dimension.si_unit.empty()) text += " [" + dimension.si_unit + "]";
+    if (!attribute.range.unbounded()) text += "; valid: " + attribute.range.text();
+  }
+  if (attribute.required) text += "; required";
+  else if (!attribute.default_value.empty()) text += "; default " + attribute.default_value;
+  else if (!attribute.default_note.empty()) text += "; default: " + attribute.default_note;
+  return text;
+}
+
+class XsdWriter {
+ public:
+  std::string write() {
+    std::string elements;
+    std::vector<std::string> named;
+    const ElementSchema& root = *findElementSchema("rotordrop");
+    for (const auto& element : modelSchema()) {
+      if (&element == &root) continue;
+      if (element.named) named.push_back(element.name);
+      elements += "        <xs:element name=\"" + element.name + "\">\n";
+      elements += annotation(element.doc, "          ");
+      elements += "          <xs:complexType>\n";
+      for (const auto& attribute : element.attributes) elements += attributeDeclaration(attribute, "            ");
+      elements += "          </xs:complexType>\n";
+      elements += "        </xs:element>\n";
+    }
+
+    std::string root_attributes;
+    for (const auto& attribute : root.attributes)
+      if (!attribute.xml_markup) root_attributes += attributeDeclaration(attribute, "      ");
+
+    std::string names_selector;
+    for (const auto& name : named) names_selector += (names_selector.empty() ? "" : "|") + name;
+
+    std::string xsd;
+    xsd += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    xsd +=
+        "<!-- The XML Schema of the rotordrop model format, version " +
+        std::to_string(kModelFormatVersion) +
+        ".\n"
+        "     Generated by rotordrop::modelXsd() from the schema table\n"
+        "     (plugin/src/model/ModelSchema.cpp) and the unit table\n"
+        "     (plugin/src/model/Quantity.cpp); do not edit: tests/model/XsdTest.cpp\n"
+        "     checks that this file is the generator's output and writes the new\n"
+        "     text to the build folder when it is not.\n"
+        "     It checks the structure, names, choices, the written form of numbers\n"
+        "     and units, signs, and the ranges of numbers without a unit. The\n"
+        "     reader checks the rest: ranges in SI after unit conversion,\n"
+        "     references, includes and sets, at most one gravity and simulation,\n"
+        "     names unique across included files, and the cross-checks listed in\n"
+        "     docs/model-format.md. -->\n";
+    xsd += "<xs:schema xmlns:xs=\"http://www.w3.org/2001/XMLSchema\">\n\n";
+    xsd += "  <xs:element name=\"rotordrop\">\n";
+    xsd += annotation(root.doc, "    ");
+    xsd += "    <xs:complexType>\n";
+    xsd += "      <xs:choice minOccurs=\"0\" maxOccurs=\"unbounded\">\n";
+    xsd += elements;
+    xsd += "      </xs:choice>\n";
+    xsd += root_attributes;
+    xsd += "    </xs:complexType>\n";
+    // Within one file; across included files the reader checks it.
+    xsd += "    <xs:unique name=\"uniqueElementNames\">\n";
+    xsd += "      <xs:selector xpath=\"" + names_selector + "\"/>\n";
+    xsd += "      <xs:field xpath=\"@name\"/>\n";
+    xsd += "    </xs:unique>\n";
+    xsd += "  </xs:element>\n\n";
+    for (const auto& [name, definition] : types_) xsd += definition + "\n";
+    xsd += "</xs:schema>\n";
+    return xsd;
+  }
+
+ private:
+  std::string attributeDeclaration(const AttributeSchema& attribute, const std::string& indent) {
+    std::string declaration = indent + "<xs:attribute name=\"" + attribute.name + "\"";
+    const std::string named_type = namedType(attribute);
+    if (!named_type.empty()) declaration += " type=\"" + named_type + "\"";
+    if (attribute.required) declaration += " use=\"required\"";
+    declaration += ">\n" + annotation(attributeDocumentation(attribute), indent + "  ");
+    if (named_type.empty()) declaration += anonymousType(attribute, indent + "  ");
+    return declaration + indent + "</xs:attribute>\n";
+  }
+
+  /// Unit-less numbers are xs:double with the range as facets; choices are
+  /// enumerations. Both are specific to one attribute.
+  std::string anonymousType(const AttributeSchema& attribute, const std::string& indent) {
+    std::string type = indent + "<xs:simpleType>\n";
+    if (attribute.kind == QuantityKind::Choice) {
+      // xs:token collapses surrounding whitespace, as the reader trims it.
+      type += indent + "  <xs:restriction base=\"xs:token\">\n";
+      for (const auto& word : attribute.choices)
+        type += indent + "    <xs:enumeration value=\"" + xmlEscape(word) + "\"/>\n";
+    } else {
+      type += indent + "  <xs:restriction base=\"xs:double\">\n";
+      // xs:double also takes INF and NaN, which the reader rejects.
+      type += indent + "    <xs:pattern value=\"[+\\-]?" + kAnyMantissa + kExponent + "\"/>\n";
+      const ValueRange& range = attribute.range;
+      using B = ValueRange::Bound;
+      if (range.lower_kind != B::None)
+        type += indent + "    <xs:min" + (range.lower_kind == B::Inclusive ? "Inclusive" : "Exclusive") +
+                " value=\"" + formatNumber(range.lower) + "\"/>\n";
+      if (range.upper_kind != B::None)
+        type += indent + "    <xs:max" + (range.upper_kind == B::Inclusive ? "Inclusive" : "Exclusive") +
+                " value=\"" + formatNumber(range.upper) + "\"/>\n";
+    }
+    type += indent + "  </xs:restriction>\n";
+    return type + indent + "</xs:simpleType>\n";
+  }
+
+  /// The name of a shared simple type for the attribute, defining it on
+  /// first use; empty when the attribute gets an anonymous type.
+  std::string namedType(const AttributeSchema& attribute) {
+    switch (attribute.kind) {
+      case QuantityKind::Text: return "xs:string";
+      case QuantityKind::Choice: return "";
+      case QuantityKind::Name:
+        // The reader does not trim names.
+        return define("name", "an element name: letters, digits, '_' and '-', starting with a letter or '_'",
+                      kName);
+      case QuantityKind::Reference:
+        return define("reference", "the name of another element",
+                      std::string("\\s*") + kName + "\\s*");
+      case QuantityKind::NameList:
+        return define("name_list", "whitespace-separated element names",
+                      std::string("\\s*") + kName + "(\\s+" + kName + ")*\\s*");
+      case QuantityKind::FormatVersion:
+        return define("format_version", "the model format version",
+                      "\\s*" + std::to_string(kModelFormatVersion) + "\\s*");
+      default: break;
+    }
+    const QuantityDimension& dimension = quantityDimension(attribute.kind);
+    if (dimension.units.empty()) return "";
+    std::string units;
+    for (const auto& unit : dimension.units)
+      units += (units.empty() ? "" : "|") + regexEscape(unit.suffix);
+    const std::string suffix = rangeSuffix(attribute.range);
+    std::string doc = dimension.phrase + " in " + dimension.si_unit + " or with a unit suffix";
+    if (suffix == "_positive") doc += ", > 0";
+    if (suffix == "_nonnegative") doc += ", >= 0";
+    return define(kindTypeName(attribute.kind) + suffix, doc,
+                  "\\s*" + signedMantissa(attribute.range) + kExponent + "(\\s*(" + units +
+                      "))?\\s*");
+  }
+
+  std::string define(const std::string& name, const std::string& doc, const std::string& pattern) {
+    if (!types_.count(name))
+      types_[name] = "  <xs:simpleType name=\"" + name + "\">\n" + annotation(doc, "    ") +
+                     "    <xs:restriction base=\"xs:string\">\n"
+                     "      <xs:pattern value=\"" + xmlEscape(pattern) + "\"/>\n"
+                     "    </xs:restriction>\n"
+                     "  </xs:simpleType>\n";
+    return name;
+  }
+
+  std::map<std::string, std::string> types_;  // by name, so the file has a fixed order
+};
+
+}  // namespace
+
+std::string modelXsd() { return XsdWriter().write(); }
 
 }  // namespace rotordrop

@@ -1,8 +1,9 @@
 #pragma once
 // The one table of the model file format: every element, every attribute, its
 // kind, whether it is required, its default and its valid range. The reader
-// accepts exactly what is listed here, and a test checks docs/model-format.md
-// against it, so the parser and the documentation cannot drift apart.
+// accepts exactly what is listed here; a test checks docs/model-format.md
+// against it, and the XML Schema models/rotordrop-model.xsd is generated from
+// it, so the parser, the documentation and the XSD cannot drift apart.
 
 #include <cstdint>
 #include <string>
@@ -70,6 +71,10 @@ struct AttributeSchema {
   /// For numeric kinds, what the value is in a range message ("a radial
   /// clearance"); empty: the phrase of its dimension ("a length").
   std::string phrase;
+  /// Accepted on the root for XML Schema instance markup (xmlns:xsi,
+  /// xsi:noNamespaceSchemaLocation) and otherwise ignored by the reader; the
+  /// XSD does not declare them because XML Schema provides them itself.
+  bool xml_markup = false;
   std::string doc;
 };
 
@@ -90,5 +95,12 @@ struct ElementSchema {
 const std::vector<ElementSchema>& modelSchema();
 /// The schema of an element, or nullptr if the format has no such element.
 const ElementSchema* findElementSchema(const std::string& element_name);
+
+/// The XML Schema (XSD 1.0) of the format, generated from modelSchema() and
+/// the unit table; models/rotordrop-model.xsd is this text. It checks the
+/// structure, names, choices and the written form of numbers and units, and
+/// the ranges of unit-less numbers; the reader checks everything else
+/// (ranges of values with units, references, includes, cross-checks).
+std::string modelXsd();
 
 }  // namespace rotordrop
