@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs what rotordrop needs on Debian 12, only if something is missing.
-# Runs as root (or through sudo when available).
+# Runs as root (or through sudo when available). Arguments name further
+# packages a script needs (scripts/run_fuzz.sh: clang and libFuzzer).
 set -euo pipefail
 packages=(build-essential cmake libsimbody-dev libeigen3-dev libtinyxml2-dev
-          libgtest-dev libbenchmark-dev gnuplot-nox libxml2-utils)
+          libgtest-dev libbenchmark-dev gnuplot-nox libxml2-utils "$@")
 missing=()
 for package in "${packages[@]}"; do
   # Any gnuplot on PATH (e.g. the package with X) does for gnuplot-nox.

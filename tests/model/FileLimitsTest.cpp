@@ -127,8 +127,7 @@ TEST_F(FileLimits, DirectoryAsTheModelOrAnInclude) {
   EXPECT_EXIT(readInLimitedChildAndExpect(path("models.xml"), path("models.xml"), 0,
                                           "the model file is a directory; " + kExpectedRegularFile),
               ::testing::ExitedWithCode(0), "");
-  // An empty file attribute names the including file's own directory.
-  const std::string case_file = includer("");
+  const std::string case_file = includer(".");
   EXPECT_EXIT(readInLimitedChildAndExpect(case_file, case_file, 2, "is a directory; " + kExpectedRegularFile),
               ::testing::ExitedWithCode(0), "");
 }

@@ -344,6 +344,10 @@ class Loader {
     RawElement raw = readAttributes(child, file, *schema);
     if (tag == "include") {
       checkRequired(raw);
+      if (trim(raw.find("file")->text).empty())
+        throw ModelError(file, raw.line,
+                         "<include> attribute 'file' is empty; expected the path of a model file "
+                         "(relative to the including file)");
       const fs::path included = (base_dir / fs::path(raw.find("file")->text)).lexically_normal();
       loadFile(included.string(), file, raw.line);
     } else if (tag == "set") {

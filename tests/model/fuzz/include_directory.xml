@@ -1,0 +1,3 @@
+<rotordrop format="1">
+<include file="."/>
+</rotordrop>

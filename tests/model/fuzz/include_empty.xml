@@ -1,0 +1,1 @@
+<rotordrop format="1"><include file=""/></rotordrop>
