@@ -108,7 +108,7 @@ std::vector<fs::path> shippedModels() {
 
 TEST(ModelXsd, TheShippedModelsAreAllFound) {
   const std::vector<fs::path> models = shippedModels();
-  EXPECT_EQ(models.size(), 6u);  // paper_rig.xml and the five cases
+  EXPECT_GE(models.size(), 6u);  // paper_rig.xml, the five cases, and any added later
   for (const auto& model : models) EXPECT_NO_THROW(readModelFile(model.string())) << model;
 }
 
