@@ -1,5 +1,9 @@
 #include "rotordrop/model/ModelSchema.h"
 
+#include <cctype>
+#include <map>
+#include <sstream>
+
 #include "rotordrop/model/ModelDescription.h"
 
 namespace rotordrop {
@@ -58,14 +62,53 @@ AttributeSchema nameAttribute() {
   return required("name", K::Name, "unique name across all elements");
 }
 
+// Ranges. Lower bounds: 0 where a zero coefficient switches a term off
+// (stiffness, damping, unbalance, friction), exclusive 0 where the model
+// divides by the value or a body would be massless. Upper bounds only where
+// the physics or a solver sets one.
+using B = ValueRange::Bound;
+const ValueRange kAnySign{};
+const ValueRange kNonNegative{B::Inclusive, 0, B::None, 0};
+const ValueRange kPositive{B::Exclusive, 0, B::None, 0};
+// A relative accuracy of 1 or more means no error control (Simbody's
+// integrators abort on it).
+const ValueRange kRelativeAccuracy{B::Exclusive, 0, B::Exclusive, 1};
+// Hertz: 1.5 for a point contact, about 1.1 for a line contact; empirical
+// fits of rolling-element and polymer contacts stay below 3. Below 1 the
+// contact stiffness dN/dd is infinite at first touch.
+const ValueRange kContactExponent{B::Inclusive, 1, B::Inclusive, 3};
+// Dry friction of auxiliary-bearing material pairs is 0.05..0.6; clean metals
+// in vacuum reach about 1.5. Above 2 it is a misplaced decimal point.
+const ValueRange kFrictionCoefficient{B::Inclusive, 0, B::Inclusive, 2};
+// Rolling-bearing friction coefficients are 0.001..0.01; 1 would be a
+// sliding contact, not a rolling element bearing.
+const ValueRange kRollingDragCoefficient{B::Inclusive, 0, B::Inclusive, 1};
+
+AttributeSchema ranged(AttributeSchema attribute, const ValueRange& range,
+                       std::string phrase = "") {
+  attribute.range = range;
+  attribute.phrase = std::move(phrase);
+  return attribute;
+}
+
+AttributeSchema xmlMarkup(std::string name, std::string doc) {
+  AttributeSchema attribute = derived(std::move(name), K::Text, "absent", std::move(doc));
+  attribute.xml_markup = true;
+  return attribute;
+}
+
 std::vector<ElementSchema> buildSchema() {
   std::vector<ElementSchema> schema;
 
-  schema.push_back({"rotordrop", false, true,
-                    {required("format", K::FormatVersion, "model format version; must be 1"),
-                     derived("title", K::Text, "the included base's title, else empty",
-                             "human-readable title; a case's title replaces its base's")},
-                    "root element of every model file"});
+  schema.push_back(
+      {"rotordrop", false, true,
+       {required("format", K::FormatVersion, "model format version; must be 1"),
+        derived("title", K::Text, "the included base's title, else empty",
+                "human-readable title; a case's title replaces its base's"),
+        xmlMarkup("xmlns:xsi", "XML Schema instance namespace, for editors and xmllint; ignored"),
+        xmlMarkup("xsi:noNamespaceSchemaLocation",
+                  "location of rotordrop-model.xsd, for editors and xmllint; ignored")},
+       "root element of every model file"});
 
   schema.push_back({"include", false, false,
                     {required("file", K::Text,
@@ -84,69 +127,82 @@ std::vector<ElementSchema> buildSchema() {
                      optional("y", K::Acceleration, "0", "y component")},
                     "uniform gravity in the x-y plane"});
 
-  schema.push_back({"station", true, false,
-                    {nameAttribute(), required("mass", K::Mass, "lumped mass, > 0"),
-                     required("polar_inertia", K::PolarInertia,
-                              "polar moment of inertia about the centre of mass, > 0"),
-                     optional("unbalance", K::Length, "0",
-                              "eccentricity e_u of the centre of mass, >= 0"),
-                     required("shaft_radius", K::Length,
-                              "radius of the shaft surface that touches rings, > 0"),
-                     optional("spin", K::AngularSpeed, "0", "initial spin about +z")},
-                    "rigid rotor station (lumped shaft mass) with x, y and spin"});
+  // A massless or inertia-less free body makes the mass matrix singular.
+  schema.push_back(
+      {"station", true, false,
+       {nameAttribute(), ranged(required("mass", K::Mass, "lumped mass"), kPositive),
+        ranged(required("polar_inertia", K::PolarInertia,
+                        "polar moment of inertia about the centre of mass"),
+               kPositive),
+        ranged(optional("unbalance", K::Length, "0", "eccentricity e_u of the centre of mass"),
+               kNonNegative, "an unbalance eccentricity"),
+        ranged(required("shaft_radius", K::Length, "radius of the shaft surface that touches rings"),
+               kPositive, "a shaft radius"),
+        optional("spin", K::AngularSpeed, "0", "initial spin about +z")},
+       "rigid rotor station (lumped shaft mass) with x, y and spin"});
 
   schema.push_back({"race", true, false,
-                    {nameAttribute(), required("mass", K::Mass, "mass, > 0"),
-                     required("polar_inertia", K::PolarInertia, "polar moment of inertia, > 0"),
+                    {nameAttribute(), ranged(required("mass", K::Mass, "mass"), kPositive),
+                     ranged(required("polar_inertia", K::PolarInertia, "polar moment of inertia"),
+                            kPositive),
                      optional("spin", K::AngularSpeed, "0", "initial spin about +z")},
                     "auxiliary-bearing inner race: a free body with x, y and spin"});
 
-  schema.push_back({"shaft", true, false,
-                    {nameAttribute(),
-                     required("stations", K::NameList,
-                              "ordered station names, at least two, no repeats"),
-                     required("bending_stiffness", K::Stiffness, "Ks, >= 0"),
-                     optional("bending_damping", K::Damping, "0", "Cs, >= 0"),
-                     required("torsional_stiffness", K::TorsionalStiffness, "Ks_theta, >= 0"),
-                     optional("torsional_damping", K::TorsionalDamping, "0", "Cs_theta, >= 0")},
-                    "elastic shaft coupling a chain of stations (bending and torsion)"});
+  schema.push_back(
+      {"shaft", true, false,
+       {nameAttribute(),
+        required("stations", K::NameList, "ordered station names, at least two, no repeats"),
+        ranged(required("bending_stiffness", K::Stiffness, "Ks"), kNonNegative),
+        ranged(optional("bending_damping", K::Damping, "0", "Cs"), kNonNegative),
+        ranged(required("torsional_stiffness", K::TorsionalStiffness, "Ks_theta"), kNonNegative),
+        ranged(optional("torsional_damping", K::TorsionalDamping, "0", "Cs_theta"), kNonNegative)},
+       "elastic shaft coupling a chain of stations (bending and torsion)"});
 
+  // The AMB is its closed-loop equivalent spring-damper, so its stiffness is
+  // not the negative open-loop stiffness of the magnet.
   schema.push_back({"magnetic_bearing", true, false,
                     {nameAttribute(), required("station", K::Reference, "supported station"),
-                     required("stiffness", K::Stiffness, "Km, >= 0"),
-                     optional("damping", K::Damping, "0", "Cm, >= 0")},
+                     ranged(required("stiffness", K::Stiffness, "Km"), kNonNegative),
+                     ranged(optional("damping", K::Damping, "0", "Cm"), kNonNegative)},
                     "active magnetic bearing: isotropic spring-damper to the housing"});
 
   {
+    // Only the direct terms must be >= 0; the cross-coupled terms of a
+    // journal bearing can have either sign (Table 1 has Cyx = -210 N*s/m).
     ElementSchema fluid_film{"fluid_film_bearing", true, false,
                              {nameAttribute(),
                               required("station", K::Reference, "supported station")},
                              "eight-coefficient linearized fluid-film (journal) bearing"};
     for (const char* direct : {"kxx", "kyy"})
-      fluid_film.attributes.push_back(required(direct, K::Stiffness, "direct stiffness, >= 0"));
+      fluid_film.attributes.push_back(ranged(required(direct, K::Stiffness, "direct stiffness"),
+                                             kNonNegative, "a direct stiffness"));
     for (const char* cross : {"kxy", "kyx"})
-      fluid_film.attributes.push_back(
-          required(cross, K::Stiffness, "cross-coupled stiffness, any sign"));
+      fluid_film.attributes.push_back(required(cross, K::Stiffness, "cross-coupled stiffness"));
     for (const char* direct : {"cxx", "cyy"})
-      fluid_film.attributes.push_back(required(direct, K::Damping, "direct damping, >= 0"));
+      fluid_film.attributes.push_back(ranged(required(direct, K::Damping, "direct damping"),
+                                             kNonNegative, "a direct damping coefficient"));
     for (const char* cross : {"cxy", "cyx"})
-      fluid_film.attributes.push_back(
-          required(cross, K::Damping, "cross-coupled damping, any sign"));
+      fluid_film.attributes.push_back(required(cross, K::Damping, "cross-coupled damping"));
     schema.push_back(fluid_film);
   }
 
   schema.push_back(
       {"race_support", true, false,
        {nameAttribute(), required("race", K::Reference, "supported race"),
-        required("stiffness", K::Stiffness, "Kb, >= 0"),
-        optional("damping", K::Damping, "0", "Cb, >= 0"),
-        optional("torsional_damping", K::TorsionalDamping, "0",
-                 "Cb_theta, viscous drag on race spin, >= 0"),
-        optional("drag_coefficient", K::Dimensionless, "0",
-                 "mu_brg of the rolling drag torque mu_brg N R on race spin (N: support load), >= 0"),
-        derived("drag_radius", K::Length,
-                "the ring radius (shaft radius + clearance) of the first ring_contact on this race",
-                "R of the drag torque, > 0; needed when drag_coefficient > 0")},
+        ranged(required("stiffness", K::Stiffness, "Kb"), kNonNegative),
+        ranged(optional("damping", K::Damping, "0", "Cb"), kNonNegative),
+        ranged(optional("torsional_damping", K::TorsionalDamping, "0",
+                        "Cb_theta, viscous drag on race spin"),
+               kNonNegative),
+        ranged(optional("drag_coefficient", K::Dimensionless, "0",
+                        "mu_brg of the rolling drag torque mu_brg N R on race spin (N: support load)"),
+               kRollingDragCoefficient, "a drag coefficient"),
+        // A zero moment arm would silently cancel the drag coefficient.
+        ranged(derived("drag_radius", K::Length,
+                       "the ring radius (shaft radius + clearance) of the first ring_contact on "
+                       "this race",
+                       "R of the drag torque; needed when drag_coefficient > 0"),
+               kPositive, "a drag radius")},
        "support of a race in the housing (rolling elements)"});
 
   schema.push_back(
@@ -154,34 +210,46 @@ std::vector<ElementSchema> buildSchema() {
        {nameAttribute(), required("station", K::Reference, "station whose shaft is inside the ring"),
         derived("race", K::Reference, "absent: the ring is fixed in the housing",
                 "race that forms the ring"),
-        required("clearance", K::Length, "radial clearance c, > 0"),
-        required("stiffness", K::ContactStiffness, "Kc in N/m^n, > 0 (SI number, no suffix)"),
-        optional("damping", K::Damping, "0", "Cc, >= 0 (laws linear and hertz)"),
+        ranged(required("clearance", K::Length, "radial clearance c"), kPositive,
+               "a radial clearance"),
+        ranged(required("stiffness", K::ContactStiffness, "Kc in N/m^n (SI number, no suffix)"),
+               kPositive, "a contact stiffness"),
+        ranged(optional("damping", K::Damping, "0", "Cc (laws linear and hertz)"), kNonNegative),
         choice("law", keywords(kNormalForceLaws), "normal force law"),
-        derived("exponent", K::Dimensionless, "1 for linear, 1.5 otherwise",
-                "n of Kc d^n, >= 1; linear requires 1"),
-        optional("hunt_crossley_damping", K::InverseVelocity, "0",
-                 "alpha, >= 0 (law hunt-crossley only)"),
+        ranged(derived("exponent", K::Dimensionless, "1 for linear, 1.5 otherwise",
+                       "n of Kc d^n; linear requires 1"),
+               kContactExponent, "a contact exponent"),
+        ranged(optional("hunt_crossley_damping", K::InverseVelocity, "0",
+                        "alpha (law hunt-crossley only)"),
+               kNonNegative, "a Hunt-Crossley damping"),
         choice("friction", keywords(kFrictionLaws), "tangential friction law"),
-        derived("static_friction", K::Dimensionless, "required unless friction is none",
-                "mu_s, >= 0"),
-        derived("kinetic_friction", K::Dimensionless, "required unless friction is none",
-                "mu_d, >= 0 and <= mu_s"),
-        optional("stick_stiffness", K::Stiffness, "1e8", "bristle stiffness k_t, > 0 (stick-slip)"),
-        optional("stick_damping", K::Damping, "3e4", "bristle damping c_t, > 0 (stick-slip)"),
-        optional("slip_transition_time", K::Time, "1e-4",
-                 "time constant tau of the static-to-kinetic switch, > 0 (stick-slip)"),
-        optional("stribeck_velocity", K::Velocity, "0.01", "v_st, > 0 (stribeck)")},
+        ranged(derived("static_friction", K::Dimensionless, "required unless friction is none",
+                       "mu_s"),
+               kFrictionCoefficient, "a friction coefficient"),
+        ranged(derived("kinetic_friction", K::Dimensionless, "required unless friction is none",
+                       "mu_d, <= mu_s"),
+               kFrictionCoefficient, "a friction coefficient"),
+        // The bristle law divides by k_t and c_t, the sliding state by tau,
+        // the Stribeck law by v_st.
+        ranged(optional("stick_stiffness", K::Stiffness, "1e8", "bristle stiffness k_t (stick-slip)"),
+               kPositive),
+        ranged(optional("stick_damping", K::Damping, "3e4", "bristle damping c_t (stick-slip)"),
+               kPositive),
+        ranged(optional("slip_transition_time", K::Time, "1e-4",
+                        "time constant tau of the static-to-kinetic switch (stick-slip)"),
+               kPositive),
+        ranged(optional("stribeck_velocity", K::Velocity, "0.01", "v_st (stribeck)"), kPositive)},
        "compliant contact of a station's shaft inside a ring"});
 
   schema.push_back({"failure", false, false,
-                    {required("time", K::Time, "failure time, >= 0"),
+                    {ranged(required("time", K::Time, "failure time"), kNonNegative, "a failure time"),
                      required("elements", K::NameList,
                               "force elements that stop producing force at that time")},
                     "scheduled loss of force elements (the drop)"});
 
   schema.push_back({"perturbation", false, false,
-                    {required("time", K::Time, "time of the displacement, >= 0"),
+                    {ranged(required("time", K::Time, "time of the displacement"), kNonNegative,
+                            "a perturbation time"),
                      required("body", K::Reference, "station or race moved"),
                      optional("dx", K::Length, "0", "displacement along x"),
                      optional("dy", K::Length, "0", "displacement along y")},
@@ -189,19 +257,67 @@ std::vector<ElementSchema> buildSchema() {
 
   schema.push_back(
       {"simulation", false, true,
-       {optional("end_time", K::Time, "0.3", "end of the simulation, > 0"),
-        optional("output_interval", K::Time, "1e-4", "reporting interval, > 0 and <= end_time"),
-        choice("integrator", keywords(kIntegratorKinds),
-               "time integrator"),
-        optional("accuracy", K::Dimensionless, "1e-6",
-                 "relative accuracy of the adaptive integrators, > 0"),
-        optional("step", K::Time, "1e-5", "step of the fixed-step integrators, > 0")},
+       {ranged(optional("end_time", K::Time, "0.3", "end of the simulation"), kPositive,
+               "an end time"),
+        ranged(optional("output_interval", K::Time, "1e-4",
+                        "reporting interval, <= end_time; (end_time / output_interval + 1) "
+                        "samples must fit the output limits"),
+               kPositive, "an output interval"),
+        choice("integrator", keywords(kIntegratorKinds), "time integrator"),
+        ranged(optional("accuracy", K::Dimensionless, "1e-6",
+                        "relative accuracy of the adaptive integrators"),
+               kRelativeAccuracy, "an accuracy"),
+        ranged(optional("step", K::Time, "1e-5",
+                        "step of the fixed-step integrators, <= output_interval for rk3, "
+                        "rk-merson-fixed and rk4"),
+               kPositive, "a step")},
        "integration settings"});
 
   return schema;
 }
 
 }  // namespace
+
+bool ValueRange::contains(double value_si) const {
+  switch (lower_kind) {
+    case Bound::Inclusive: if (!(value_si >= lower)) return false; break;
+    case Bound::Exclusive: if (!(value_si > lower)) return false; break;
+    case Bound::None: break;
+  }
+  switch (upper_kind) {
+    case Bound::Inclusive: if (!(value_si <= upper)) return false; break;
+    case Bound::Exclusive: if (!(value_si < upper)) return false; break;
+    case Bound::None: break;
+  }
+  return true;
+}
+
+std::string ValueRange::text() const {
+  std::ostringstream out;
+  if (lower_kind != Bound::None && upper_kind != Bound::None) {
+    out << "in " << (lower_kind == Bound::Inclusive ? "[" : "(") << lower << ", " << upper
+        << (upper_kind == Bound::Inclusive ? "]" : ")");
+  } else if (lower_kind != Bound::None) {
+    out << (lower_kind == Bound::Inclusive ? ">= " : "> ") << lower;
+  } else if (upper_kind != Bound::None) {
+    out << (upper_kind == Bound::Inclusive ? "<= " : "< ") << upper;
+  } else {
+    out << "any";
+  }
+  return out.str();
+}
+
+double outputSampleBytes(std::size_t station_count, std::size_t race_count,
+                         std::size_t contact_count) {
+  constexpr double kDouble = sizeof(double);
+  constexpr double kVectorHeader = sizeof(std::vector<double>);
+  // glibc malloc: a 16-byte header per block (and 16-byte granularity).
+  constexpr double kHeapBlockOverhead = 16;
+  const double bodies = static_cast<double>(station_count) + static_cast<double>(race_count);
+  const double payload = kDouble * (1 + 3 * bodies + 4 * static_cast<double>(contact_count));
+  const int blocks = (station_count > 0) + (race_count > 0) + (contact_count > 0);
+  return payload + 3 * kVectorHeader + blocks * kHeapBlockOverhead;
+}
 
 const AttributeSchema* ElementSchema::attribute(const std::string& attribute_name) const {
   for (const auto& candidate : attributes)
@@ -219,5 +335,256 @@ const ElementSchema* findElementSchema(const std::string& element_name) {
     if (element.name == element_name) return &element;
   return nullptr;
 }
+
+// ---------------------------------------------------------------------------
+// The XSD.
+
+namespace {
+
+std::string formatNumber(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  // Shortest of the round-tripping forms, so 0.1 is "0.1" and not
+  // "0.10000000000000001".
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::ostringstream shorter;
+    shorter.precision(precision);
+    shorter << value;
+    if (std::stod(shorter.str()) == value) return shorter.str();
+  }
+  return text.str();
+}
+
+std::string xmlEscape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+// XSD regular expressions are implicitly anchored and have no '$' or '^'
+// anchors; these are their metacharacters.
+std::string regexEscape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (std::string("\\|.?*+(){}-[]^").find(c) != std::string::npos) escaped += '\\';
+    escaped += c;
+  }
+  return escaped;
+}
+
+// What std::from_chars accepts (after the reader skips one leading '+'),
+// without inf and nan, which the reader rejects. [0-9] and not \d: \d would
+// also match non-ASCII digits.
+const char* const kExponent = "([eE][+\\-]?[0-9]+)?";
+const char* const kAnyMantissa = "([0-9]+(\\.[0-9]*)?|\\.[0-9]+)";
+// A mantissa with a nonzero digit: the written form of a number > 0.
+const char* const kNonzeroMantissa = "([0-9]*[1-9][0-9]*(\\.[0-9]*)?|[0-9]*\\.[0-9]*[1-9][0-9]*)";
+const char* const kName = "[A-Za-z_][A-Za-z0-9_\\-]*";
+
+std::string kindTypeName(QuantityKind kind) {
+  std::string phrase = quantityDimension(kind).phrase;
+  for (const char* article : {"a ", "an "})
+    if (phrase.rfind(article, 0) == 0) phrase = phrase.substr(std::string(article).size());
+  std::string name;
+  for (const char c : phrase) {
+    if (std::isalnum(static_cast<unsigned char>(c))) name += c;
+    else if (!name.empty() && name.back() != '_') name += '_';
+  }
+  return name;
+}
+
+/// The sign part of a number's pattern for the lower bound of a range: the
+/// XSD can check "not negative" and "not zero" on the written form of a
+/// number with a unit, though not other bounds (those need the unit factor).
+std::string signedMantissa(const ValueRange& range) {
+  const bool lower_zero = range.lower_kind != ValueRange::Bound::None && range.lower == 0;
+  if (lower_zero && range.lower_kind == ValueRange::Bound::Exclusive)
+    return std::string("\\+?") + kNonzeroMantissa;
+  if (lower_zero) return std::string("\\+?") + kAnyMantissa;
+  return std::string("[+\\-]?") + kAnyMantissa;
+}
+
+std::string rangeSuffix(const ValueRange& range) {
+  const bool lower_zero = range.lower_kind != ValueRange::Bound::None && range.lower == 0;
+  if (!lower_zero) return "";
+  return range.lower_kind == ValueRange::Bound::Exclusive ? "_positive" : "_nonnegative";
+}
+
+std::string annotation(const std::string& text, const std::string& indent) {
+  return indent + "<xs:annotation><xs:documentation>" + xmlEscape(text) +
+         "</xs:documentation></xs:annotation>\n";
+}
+
+std::string attributeDocumentation(const AttributeSchema& attribute) {
+  std::string text = attribute.doc;
+  if (isNumericKind(attribute.kind)) {
+    const auto& dimension = quantityDimension(attribute.kind);
+    if (!dimension.si_unit.empty()) text += " [" + dimension.si_unit + "]";
+    if (!attribute.range.unbounded()) text += "; valid: " + attribute.range.text();
+  }
+  if (attribute.required) text += "; required";
+  else if (!attribute.default_value.empty()) text += "; default " + attribute.default_value;
+  else if (!attribute.default_note.empty()) text += "; default: " + attribute.default_note;
+  return text;
+}
+
+class XsdWriter {
+ public:
+  std::string write() {
+    std::string elements;
+    std::vector<std::string> named;
+    const ElementSchema& root = *findElementSchema("rotordrop");
+    for (const auto& element : modelSchema()) {
+      if (&element == &root) continue;
+      if (element.named) named.push_back(element.name);
+      elements += "        <xs:element name=\"" + element.name + "\">\n";
+      elements += annotation(element.doc, "          ");
+      elements += "          <xs:complexType>\n";
+      for (const auto& attribute : element.attributes) elements += attributeDeclaration(attribute, "            ");
+      elements += "          </xs:complexType>\n";
+      elements += "        </xs:element>\n";
+    }
+
+    std::string root_attributes;
+    for (const auto& attribute : root.attributes)
+      if (!attribute.xml_markup) root_attributes += attributeDeclaration(attribute, "      ");
+
+    std::string names_selector;
+    for (const auto& name : named) names_selector += (names_selector.empty() ? "" : "|") + name;
+
+    std::string xsd;
+    xsd += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    xsd +=
+        "<!-- The XML Schema of the rotordrop model format, version " +
+        std::to_string(kModelFormatVersion) +
+        ".\n"
+        "     Generated by rotordrop::modelXsd() from the schema table\n"
+        "     (plugin/src/model/ModelSchema.cpp) and the unit table\n"
+        "     (plugin/src/model/Quantity.cpp); do not edit: tests/model/XsdTest.cpp\n"
+        "     checks that this file is the generator's output and writes the new\n"
+        "     text to the build folder when it is not.\n"
+        "     It checks the structure, names, choices, the written form of numbers\n"
+        "     and units, signs, and the ranges of numbers without a unit. The\n"
+        "     reader checks the rest: ranges in SI after unit conversion,\n"
+        "     references, includes and sets, at most one gravity and simulation,\n"
+        "     names unique across included files, and the cross-checks listed in\n"
+        "     docs/model-format.md. -->\n";
+    xsd += "<xs:schema xmlns:xs=\"http://www.w3.org/2001/XMLSchema\">\n\n";
+    xsd += "  <xs:element name=\"rotordrop\">\n";
+    xsd += annotation(root.doc, "    ");
+    xsd += "    <xs:complexType>\n";
+    xsd += "      <xs:choice minOccurs=\"0\" maxOccurs=\"unbounded\">\n";
+    xsd += elements;
+    xsd += "      </xs:choice>\n";
+    xsd += root_attributes;
+    xsd += "    </xs:complexType>\n";
+    // Within one file; across included files the reader checks it.
+    xsd += "    <xs:unique name=\"uniqueElementNames\">\n";
+    xsd += "      <xs:selector xpath=\"" + names_selector + "\"/>\n";
+    xsd += "      <xs:field xpath=\"@name\"/>\n";
+    xsd += "    </xs:unique>\n";
+    xsd += "  </xs:element>\n\n";
+    for (const auto& [name, definition] : types_) xsd += definition + "\n";
+    xsd += "</xs:schema>\n";
+    return xsd;
+  }
+
+ private:
+  std::string attributeDeclaration(const AttributeSchema& attribute, const std::string& indent) {
+    std::string declaration = indent + "<xs:attribute name=\"" + attribute.name + "\"";
+    const std::string named_type = namedType(attribute);
+    if (!named_type.empty()) declaration += " type=\"" + named_type + "\"";
+    if (attribute.required) declaration += " use=\"required\"";
+    declaration += ">\n" + annotation(attributeDocumentation(attribute), indent + "  ");
+    if (named_type.empty()) declaration += anonymousType(attribute, indent + "  ");
+    return declaration + indent + "</xs:attribute>\n";
+  }
+
+  /// Unit-less numbers are xs:double with the range as facets; choices are
+  /// enumerations. Both are specific to one attribute.
+  std::string anonymousType(const AttributeSchema& attribute, const std::string& indent) {
+    std::string type = indent + "<xs:simpleType>\n";
+    if (attribute.kind == QuantityKind::Choice) {
+      // xs:token collapses surrounding whitespace, as the reader trims it.
+      type += indent + "  <xs:restriction base=\"xs:token\">\n";
+      for (const auto& word : attribute.choices)
+        type += indent + "    <xs:enumeration value=\"" + xmlEscape(word) + "\"/>\n";
+    } else {
+      type += indent + "  <xs:restriction base=\"xs:double\">\n";
+      // xs:double also takes INF and NaN, which the reader rejects.
+      type += indent + "    <xs:pattern value=\"[+\\-]?" + kAnyMantissa + kExponent + "\"/>\n";
+      const ValueRange& range = attribute.range;
+      using B = ValueRange::Bound;
+      if (range.lower_kind != B::None)
+        type += indent + "    <xs:min" + (range.lower_kind == B::Inclusive ? "Inclusive" : "Exclusive") +
+                " value=\"" + formatNumber(range.lower) + "\"/>\n";
+      if (range.upper_kind != B::None)
+        type += indent + "    <xs:max" + (range.upper_kind == B::Inclusive ? "Inclusive" : "Exclusive") +
+                " value=\"" + formatNumber(range.upper) + "\"/>\n";
+    }
+    type += indent + "  </xs:restriction>\n";
+    return type + indent + "</xs:simpleType>\n";
+  }
+
+  /// The name of a shared simple type for the attribute, defining it on
+  /// first use; empty when the attribute gets an anonymous type.
+  std::string namedType(const AttributeSchema& attribute) {
+    switch (attribute.kind) {
+      case QuantityKind::Text: return "xs:string";
+      case QuantityKind::Choice: return "";
+      case QuantityKind::Name:
+        // The reader does not trim names.
+        return define("name", "an element name: letters, digits, '_' and '-', starting with a letter or '_'",
+                      kName);
+      case QuantityKind::Reference:
+        return define("reference", "the name of another element",
+                      std::string("\\s*") + kName + "\\s*");
+      case QuantityKind::NameList:
+        return define("name_list", "whitespace-separated element names",
+                      std::string("\\s*") + kName + "(\\s+" + kName + ")*\\s*");
+      case QuantityKind::FormatVersion:
+        return define("format_version", "the model format version",
+                      "\\s*" + std::to_string(kModelFormatVersion) + "\\s*");
+      default: break;
+    }
+    const QuantityDimension& dimension = quantityDimension(attribute.kind);
+    if (dimension.units.empty()) return "";
+    std::string units;
+    for (const auto& unit : dimension.units)
+      units += (units.empty() ? "" : "|") + regexEscape(unit.suffix);
+    const std::string suffix = rangeSuffix(attribute.range);
+    std::string doc = dimension.phrase + " in " + dimension.si_unit + " or with a unit suffix";
+    if (suffix == "_positive") doc += ", > 0";
+    if (suffix == "_nonnegative") doc += ", >= 0";
+    return define(kindTypeName(attribute.kind) + suffix, doc,
+                  "\\s*" + signedMantissa(attribute.range) + kExponent + "(\\s*(" + units +
+                      "))?\\s*");
+  }
+
+  std::string define(const std::string& name, const std::string& doc, const std::string& pattern) {
+    if (!types_.count(name))
+      types_[name] = "  <xs:simpleType name=\"" + name + "\">\n" + annotation(doc, "    ") +
+                     "    <xs:restriction base=\"xs:string\">\n"
+                     "      <xs:pattern value=\"" + xmlEscape(pattern) + "\"/>\n"
+                     "    </xs:restriction>\n"
+                     "  </xs:simpleType>\n";
+    return name;
+  }
+
+  std::map<std::string, std::string> types_;  // by name, so the file has a fixed order
+};
+
+}  // namespace
+
+std::string modelXsd() { return XsdWriter().write(); }
 
 }  // namespace rotordrop
