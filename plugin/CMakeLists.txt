@@ -20,6 +20,8 @@ endfunction()
 file(GLOB trajectory_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/*.cpp)
 rotordrop_layer(rotordrop_model model ${trajectory_sources})
 target_link_libraries(rotordrop_model PRIVATE tinyxml2::tinyxml2)
+# The version results files record (trajectory.csv, summary.json).
+target_compile_definitions(rotordrop_model PRIVATE ROTORDROP_PROJECT_VERSION="${PROJECT_VERSION}")
 
 rotordrop_layer(rotordrop simbody)
 target_include_directories(rotordrop PUBLIC

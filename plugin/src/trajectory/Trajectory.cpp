@@ -1,11 +1,23 @@
 #include "rotordrop/trajectory/Trajectory.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <istream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+
+#ifndef ROTORDROP_PROJECT_VERSION
+#error "ROTORDROP_PROJECT_VERSION must be defined by the build (project(VERSION) in CMakeLists.txt)"
+#endif
 
 namespace rotordrop {
 namespace {
@@ -49,15 +61,108 @@ void splitHeader(const std::string& header, std::string& owner,
   quantity = dot == std::string::npos ? name : name.substr(dot + 1);
 }
 
+constexpr const char* kCommentStart = "# rotordrop trajectory";
+
+// A run id may hold anything; in the comment line it must not contain the
+// separators (space, '=') nor end the line, so everything outside a safe
+// set is written as %XX.
+std::string percentEncode(const std::string& text) {
+  static const std::string safe =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_.:+";
+  std::string out;
+  for (const char c : text) {
+    if (safe.find(c) != std::string::npos) {
+      out += c;
+    } else {
+      char buffer[4];
+      std::snprintf(buffer, sizeof buffer, "%%%02X", static_cast<unsigned char>(c));
+      out += buffer;
+    }
+  }
+  return out;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+std::string percentDecode(const std::string& text, const std::string& where) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '%') {
+      out += text[i];
+      continue;
+    }
+    const int high = i + 2 < text.size() ? hexDigit(text[i + 1]) : -1;
+    const int low = i + 2 < text.size() ? hexDigit(text[i + 2]) : -1;
+    if (high < 0 || low < 0) throw std::runtime_error(where + ": bad %XX escape in the run id");
+    out += static_cast<char>(high * 16 + low);
+    i += 2;
+  }
+  return out;
+}
+
+// "# rotordrop trajectory run_id=ID version=V": the run id, "" if absent.
+std::string runIdOfComment(const std::string& line, const std::string& where) {
+  std::stringstream words(line.substr(std::string(kCommentStart).size()));
+  std::string run_id;
+  for (std::string word; words >> word;)
+    if (word.rfind("run_id=", 0) == 0) run_id = percentDecode(word.substr(7), where);
+  return run_id;
+}
+
+// A cell as a finite number, or why not. strtod rather than std::stod: stod
+// throws on subnormal values, which are valid (tiny forces and gaps).
+bool parseFinite(const std::string& cell, double& value, bool& finite) {
+  const char* begin = cell.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  if (end == begin || static_cast<std::size_t>(end - begin) != cell.size()) return false;
+  finite = std::isfinite(value);
+  return true;
+}
+
 }  // namespace
 
+std::string rotordropVersion() { return ROTORDROP_PROJECT_VERSION; }
+
+void requireRegularFile(const std::string& path, std::uintmax_t max_bytes) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0)
+    throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
+  if (!S_ISREG(status.st_mode))
+    throw std::runtime_error(path + ": not a regular file (a directory, FIFO or device is "
+                             "not a results file)");
+  if (static_cast<std::uintmax_t>(status.st_size) > max_bytes)
+    throw std::runtime_error(path + ": " + std::to_string(status.st_size) +
+                             " bytes, more than the " + std::to_string(max_bytes) +
+                             " bytes this reader accepts");
+}
+
+Trajectory readTrajectoryCsvFile(const std::string& path,
+                                 const std::vector<std::string>& race_names) {
+  requireRegularFile(path, kMaxTrajectoryCsvBytes);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  return readTrajectoryCsv(in, path, race_names);
+}
+
 void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out) {
+  if (!trajectory.statistics.run_id.empty())
+    out << kCommentStart << " run_id=" << percentEncode(trajectory.statistics.run_id)
+        << " version=" << percentEncode(rotordropVersion()) << '\n';
   const auto names = headerNames(trajectory);
   for (std::size_t i = 0; i < names.size(); ++i)
     out << (i ? "," : "") << names[i];
   out << '\n' << std::setprecision(12);
   for (const auto& sample : trajectory.samples) {
-    out << sample.time_s;
+    // Times get more digits than the values: the last two samples may be
+    // closer than 12 digits resolve, and the reader insists that t increases.
+    out << std::setprecision(15) << sample.time_s << std::setprecision(12);
     for (const auto* bodies : {&sample.stations, &sample.races})
       for (const auto& body : *bodies)
         out << ',' << body.x_m << ',' << body.y_m << ',' << body.spin_rad_s;
@@ -72,11 +177,25 @@ Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
                              const std::vector<std::string>& race_names) {
   Trajectory trajectory;
   std::string line;
-  if (!std::getline(in, line))
-    throw std::runtime_error(source_name + ":1: empty file, expected a header row");
+  int line_number = 0;
+  auto where = [&] { return source_name + ":" + std::to_string(line_number); };
+  // Comment lines before the header; ours carries the run id.
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line[0] != '#') {
+      have_header = true;
+      break;
+    }
+    if (line.rfind(kCommentStart, 0) == 0) trajectory.statistics.run_id = runIdOfComment(line, where());
+  }
+  if (!have_header)
+    throw std::runtime_error(where() + ": " + (line_number ? "no header row" : "empty file") +
+                             ", expected a header row");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   const auto headers = splitCsv(line);
   if (headers.empty() || headers[0] != "t [s]")
-    throw std::runtime_error(source_name + ":1: expected the first column 't [s]'");
+    throw std::runtime_error(where() + ": expected the first column 't [s]'");
 
   // Bodies have columns x, y, spin; contacts penetration, normal_force,
   // friction_force, slip_velocity. Which bodies are races the names decide.
@@ -87,42 +206,52 @@ Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
     splitHeader(headers[column], owner, quantity);
     if (quantity == "x") {
       if (column + 2 >= headers.size())
-        throw std::runtime_error(source_name + ":1: truncated body columns for '" + owner + "'");
+        throw std::runtime_error(where() + ": truncated body columns for '" + owner + "'");
       const bool is_race = std::find(race_names.begin(), race_names.end(), owner) != race_names.end();
       body_is_race.push_back(is_race);
       (is_race ? trajectory.race_names : trajectory.station_names).push_back(owner);
       column += 3;
     } else if (quantity == "penetration") {
       if (column + 3 >= headers.size())
-        throw std::runtime_error(source_name + ":1: truncated contact columns for '" + owner + "'");
+        throw std::runtime_error(where() + ": truncated contact columns for '" + owner + "'");
       trajectory.contact_names.push_back(owner);
       column += 4;
     } else {
-      throw std::runtime_error(source_name + ":1: unexpected column '" +
-                               headers[column] + "'");
+      throw std::runtime_error(where() + ": unexpected column '" + headers[column] + "'");
     }
   }
 
-  int line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
+    // getline sets eof only when the input ended before a newline: whoever
+    // wrote the file stopped in the middle of this row (a full disk, a copy
+    // cut short), so even a row with all its cells may have lost digits.
+    if (in.eof())
+      throw std::runtime_error(where() + ": the last row has no line end: the file is "
+                               "truncated (was the run or the copy interrupted?)");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto cells = splitCsv(line);
     if (cells.size() != headers.size())
-      throw std::runtime_error(source_name + ":" + std::to_string(line_number) +
-                               ": expected " + std::to_string(headers.size()) +
+      throw std::runtime_error(where() + ": expected " + std::to_string(headers.size()) +
                                " values, found " + std::to_string(cells.size()));
     std::vector<double> values(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      try {
-        std::size_t used = 0;
-        values[i] = std::stod(cells[i], &used);
-        if (used != cells[i].size()) throw std::invalid_argument("trailing");
-      } catch (const std::exception&) {
-        throw std::runtime_error(source_name + ":" + std::to_string(line_number) +
-                                 ": column '" + headers[i] + "' is not a number: '" +
+      bool finite = true;
+      if (!parseFinite(cells[i], values[i], finite))
+        throw std::runtime_error(where() + ": column '" + headers[i] + "' is not a number: '" +
                                  cells[i] + "'");
-      }
+      if (!finite)
+        throw std::runtime_error(where() + ": column '" + headers[i] + "' is not finite: '" +
+                                 cells[i] + "' (the run diverged, or the file was edited)");
+    }
+    if (!trajectory.samples.empty() && !(values[0] > trajectory.samples.back().time_s)) {
+      std::ostringstream message;
+      message << where() << ": time " << std::setprecision(15) << values[0]
+              << " s does not come after the previous row's "
+              << trajectory.samples.back().time_s
+              << " s (rows out of order or repeated: not a file rotordrop wrote)";
+      throw std::runtime_error(message.str());
     }
     TrajectorySample sample;
     sample.time_s = values[0];
@@ -135,6 +264,7 @@ Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
           {values[v], values[v + 1], values[v + 2], values[v + 3]});
     trajectory.samples.push_back(std::move(sample));
   }
+  if (in.bad()) throw std::runtime_error(source_name + ": read error");
   return trajectory;
 }
 

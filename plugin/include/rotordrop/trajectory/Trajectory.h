@@ -88,3 +88,27 @@ namespace rotordrop {
 /// Called now and then during a run with the simulated time reached.
 using ProgressCallback = std::function<void(double time_s, double end_time_s)>;
 }  // namespace rotordrop
+
+#include <cstdint>
+namespace rotordrop {
+/// The rotordrop version that writes results, e.g. "0.1.0" (CMake's
+/// project(VERSION)). Stands in until the generated version header exists.
+std::string rotordropVersion();
+
+/// trajectory.csv may start with comment lines ("#"). writeTrajectoryCsv
+/// writes "# rotordrop trajectory run_id=ID version=V" first when
+/// statistics.run_id is set (the id percent-encoded); readTrajectoryCsv puts
+/// the id back into statistics.run_id (empty for files without it). It also
+/// rejects a last row without its newline (a truncated file), values that are
+/// not finite and times that do not increase.
+constexpr std::uintmax_t kMaxTrajectoryCsvBytes = std::uintmax_t{2} << 30;
+
+/// Throws std::runtime_error "path: ..." unless path names a regular file
+/// (symbolic links followed) of at most max_bytes: reading a FIFO or device
+/// would block or never end, and a huge file would exhaust memory.
+void requireRegularFile(const std::string& path, std::uintmax_t max_bytes);
+
+/// requireRegularFile(path, kMaxTrajectoryCsvBytes), then readTrajectoryCsv.
+Trajectory readTrajectoryCsvFile(const std::string& path,
+                                 const std::vector<std::string>& race_names);
+}  // namespace rotordrop
