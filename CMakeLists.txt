@@ -21,6 +21,7 @@ endforeach()
 find_package(Simbody 3.7 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(plugin)

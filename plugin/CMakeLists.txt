@@ -33,6 +33,10 @@ target_link_libraries(rotordrop_direct PUBLIC rotordrop_model Eigen3::Eigen)
 
 rotordrop_layer(rotordrop_analysis analysis)
 target_link_libraries(rotordrop_analysis PUBLIC rotordrop_model Eigen3::Eigen)
+# summary.json is written and read with nlohmann-json. No public header
+# includes it, so the installed package does not need it (BUILD_INTERFACE);
+# inside the build the app and the tests get it through this target.
+target_link_libraries(rotordrop_analysis PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 install(TARGETS rotordrop_model rotordrop rotordrop_direct rotordrop_analysis
         EXPORT rotordropTargets

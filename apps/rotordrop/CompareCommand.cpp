@@ -22,13 +22,14 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "Command.h"
 #include "rotordrop/analysis/DropMetrics.h"
 #include "rotordrop/direct/DirectEngine.h"
 #include "rotordrop/analysis/TrajectoryComparison.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
-#include "rotordrop/trajectory/JsonWriter.h"
 
 namespace rotordrop::app {
 namespace {
@@ -450,58 +451,56 @@ int run(const std::vector<std::string>& args) {
   const double rhs_ratio = static_cast<double>(ss.rhs_evaluations) / static_cast<double>(ds.rhs_evaluations);
 
   auto writeJson = [&](std::ostream& out) {
-    JsonWriter json(out);
-    json.beginObject();
-    json.member("format", "rotordrop-compare-1").member("model", o.model_path).member("title", model.title);
-    json.member("passed", all_ok);
-    json.member("output_interval_s", o.output_interval_s).member("accuracy", o.accuracy);
-    json.key("engines").beginArray();
-    for (const auto* st : {&ss, &ds}) {
-      json.beginObject().member("engine", st->engine).member("integrator", st->integrator)
-          .member("wall_time_s", st->wall_time_s).member("steps_taken", st->steps_taken)
-          .member("rhs_evaluations", st->rhs_evaluations).endObject();
-    }
-    json.endArray();
-    json.member("wall_time_ratio_simbody_over_direct", wall_ratio);
-    json.member("rhs_ratio_simbody_over_direct", rhs_ratio);
-    json.key("before_first_impact").beginObject();
-    json.member("until_s", std::isfinite(first_impact_s) ? first_impact_s : model.simulation.end_time_s);
-    json.key("stations").beginArray();
+    using Json = nlohmann::ordered_json;
+    // Not finite (e.g. a contact that never touched) has no JSON form: null.
+    const auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+    Json json = {{"format", "rotordrop-compare-1"}, {"model", o.model_path}, {"title", model.title},
+                 {"passed", all_ok}, {"output_interval_s", number(o.output_interval_s)},
+                 {"accuracy", number(o.accuracy)}};
+    Json& engines = json["engines"] = Json::array();
+    for (const auto* st : {&ss, &ds})
+      engines.push_back({{"engine", st->engine}, {"integrator", st->integrator},
+                         {"wall_time_s", number(st->wall_time_s)}, {"steps_taken", st->steps_taken},
+                         {"rhs_evaluations", st->rhs_evaluations}});
+    json["wall_time_ratio_simbody_over_direct"] = number(wall_ratio);
+    json["rhs_ratio_simbody_over_direct"] = number(rhs_ratio);
+    Json& before = json["before_first_impact"] = Json::object();
+    before["until_s"] = number(std::isfinite(first_impact_s) ? first_impact_s : model.simulation.end_time_s);
+    Json& stations = before["stations"] = Json::array();
     for (std::size_t i = 0; i < separation.size(); ++i)
-      json.beginObject().member("name", model.stations[i].name).member("largest_difference_m", separation[i])
-          .member("clearance_m", station_clearance[i])
-          .member("largest_difference_over_clearance", separation[i] / station_clearance[i])
-          .member("tolerance_over_clearance", o.tol_displacement).member("ok", static_cast<bool>(separation_ok[i]))
-          .endObject();
-    json.endArray().endObject();
-    json.key("windows").beginArray();
+      stations.push_back({{"name", model.stations[i].name}, {"largest_difference_m", number(separation[i])},
+                          {"clearance_m", number(station_clearance[i])},
+                          {"largest_difference_over_clearance", number(separation[i] / station_clearance[i])},
+                          {"tolerance_over_clearance", number(o.tol_displacement)},
+                          {"ok", static_cast<bool>(separation_ok[i])}});
+    Json& windows = json["windows"] = Json::array();
     for (const auto& w : cmp.windows())
-      json.beginObject().member("label", w.label).member("start_s", w.start_s).member("end_s", w.end_s).endObject();
-    json.endArray();
+      windows.push_back({{"label", w.label}, {"start_s", number(w.start_s)}, {"end_s", number(w.end_s)}});
     if (o.perturbations > 0)
-      json.key("perturbations").beginObject().member("count", o.perturbations)
-          .member("body", o.perturb_body.empty() ? model.stations.at(0).name : o.perturb_body)
-          .member("size_m", o.perturbation_size_m).member("time_s", cmp.dropTime()).endObject();
-    json.key("metrics").beginArray();
+      json["perturbations"] = {{"count", o.perturbations},
+                               {"body", o.perturb_body.empty() ? model.stations.at(0).name : o.perturb_body},
+                               {"size_m", number(o.perturbation_size_m)}, {"time_s", number(cmp.dropTime())}};
+    Json& metrics = json["metrics"] = Json::array();
     for (std::size_t i = 0; i < cmp.specs().size(); ++i) {
       const auto& spec = cmp.specs()[i];
       const Row& row = rows[i];
-      json.beginObject().member("key", spec.key).member("name", spec.name).member("unit", spec.unit)
-          .member("deterministic", spec.deterministic).member("simbody", simbody.values[i])
-          .member("direct", direct_run.values[i]).member("difference", simbody.values[i] - direct_run.values[i])
-          .member("tolerance", row.tolerance).member("verdict", row.verdict);
+      Json metric = {{"key", spec.key}, {"name", spec.name}, {"unit", spec.unit},
+                     {"deterministic", spec.deterministic}, {"simbody", number(simbody.values[i])},
+                     {"direct", number(direct_run.values[i])},
+                     {"difference", number(simbody.values[i] - direct_run.values[i])},
+                     {"tolerance", number(row.tolerance)}, {"verdict", row.verdict}};
       if (o.perturbations > 0) {
-        json.member("robust", row.robust).member("paired_perturbed_difference", row.paired_difference);
+        metric["robust"] = row.robust;
+        metric["paired_perturbed_difference"] = number(row.paired_difference);
         for (const auto& [label, e] : {std::pair<const char*, const Ensemble&>{"simbody_perturbed", row.simbody},
                                         std::pair<const char*, const Ensemble&>{"direct_perturbed", row.direct}})
-          json.key(label).beginObject().member("count", e.count).member("min", e.min).member("max", e.max)
-              .member("mean", e.mean).member("stddev", e.stddev).endObject();
+          metric[label] = {{"count", e.count}, {"min", number(e.min)}, {"max", number(e.max)},
+                           {"mean", number(e.mean)}, {"stddev", number(e.stddev)}};
       }
-      json.endObject();
+      metrics.push_back(std::move(metric));
     }
-    json.endArray();
-    json.endObject();
-    out << '\n';
+    // Invalid UTF-8 in a model title is replaced rather than losing the report.
+    out << json.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
   };
 
   if (!o.out_dir.empty()) {

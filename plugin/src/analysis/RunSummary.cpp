@@ -8,14 +8,18 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rotordrop/analysis/JsonReader.h"
-#include "rotordrop/trajectory/JsonWriter.h"
+#include <nlohmann/json.hpp>
 
 namespace rotordrop {
 namespace {
+// ordered_json keeps the members in the documented order.
+using Json = nlohmann::ordered_json;
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRpmPerRadPerS = 60.0 / (2 * kPi);
-constexpr const char* kFormat = "rotordrop-summary-1";
+constexpr const char* kFormat = "rotordrop-summary-2";
+constexpr const char* kPreviousFormat = "rotordrop-summary-1";  // still read
+constexpr int kMaxJsonDepth = 64;
 
 // printf-style formatting into a std::string, for the human-readable lines.
 template <class... Args>
@@ -25,79 +29,73 @@ std::string format(const char* pattern, Args... args) {
   return buffer;
 }
 
-void writeWindow(JsonWriter& json, const TimeWindow& window) {
-  json.member("label", window.label).member("start_s", window.start_s).member("end_s", window.end_s);
+// Numbers that are not finite (e.g. "never touched" = NaN) have no JSON
+// form; null says "no value" and reads back as NaN.
+Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+Json windowJson(const TimeWindow& window) {
+  return {{"label", window.label}, {"start_s", number(window.start_s)}, {"end_s", number(window.end_s)}};
 }
 
-void writeWhirl(JsonWriter& json, const WhirlAnalysis& whirl) {
-  json.member("motion", motionKey(whirl.motion))
-      .member("motion_text", describe(whirl.motion))
-      .member("contact_fraction", whirl.contact_fraction)
-      .member("net_revolutions", whirl.net_revolutions)
-      .member("whirl_frequency_Hz", whirl.whirl_frequency_Hz)
-      .member("spin_frequency_Hz", whirl.spin_frequency_Hz)
-      .member("max_contact_angle_from_bottom_deg",
-              whirl.max_contact_angle_from_bottom_rad * 180 / kPi)
-      .member("max_radius_over_clearance", whirl.max_radius_over_clearance);
+void addWhirl(Json& json, const WhirlAnalysis& whirl) {
+  json["motion"] = motionKey(whirl.motion);
+  json["motion_text"] = describe(whirl.motion);
+  json["contact_fraction"] = number(whirl.contact_fraction);
+  json["net_revolutions"] = number(whirl.net_revolutions);
+  json["whirl_frequency_Hz"] = number(whirl.whirl_frequency_Hz);
+  json["spin_frequency_Hz"] = number(whirl.spin_frequency_Hz);
+  json["max_contact_angle_from_bottom_deg"] = number(whirl.max_contact_angle_from_bottom_rad * 180 / kPi);
+  json["max_radius_over_clearance"] = number(whirl.max_radius_over_clearance);
 }
 
-void writeModelBlock(JsonWriter& json, const ModelDescription& model, const DropMetrics& metrics) {
-  json.key("model").beginObject();
-  json.key("gravity_m_s2").beginArray();
-  for (double g : model.gravity_m_s2) json.value(g);
-  json.endArray();
-  json.member("drop_time_s", metrics.drop_time_s);
-  json.key("stations").beginArray();
+// The revision rotordrop was built from is not known to the build yet (a
+// generated version header will provide it); summary.json says null rather
+// than guess.
+std::string gitRevision() { return ""; }
+
+Json modelBlock(const ModelDescription& model, const DropMetrics& metrics) {
+  Json json = Json::object();
+  Json gravity = Json::array();
+  for (double g : model.gravity_m_s2) gravity.push_back(number(g));
+  json["gravity_m_s2"] = gravity;
+  json["drop_time_s"] = number(metrics.drop_time_s);
+  Json& stations = json["stations"] = Json::array();
   for (const auto& s : model.stations)
-    json.beginObject()
-        .member("name", s.name)
-        .member("mass_kg", s.mass_kg)
-        .member("polar_inertia_kg_m2", s.polar_inertia_kg_m2)
-        .member("unbalance_eccentricity_m", s.unbalance_eccentricity_m)
-        .member("shaft_radius_m", s.shaft_radius_m)
-        .member("initial_spin_rad_s", s.initial_spin_rad_s)
-        .endObject();
-  json.endArray();
-  json.key("races").beginArray();
-  for (const auto& r : model.races)
-    json.beginObject().member("name", r.name).member("mass_kg", r.mass_kg).endObject();
-  json.endArray();
-  json.key("contacts").beginArray();
+    stations.push_back({{"name", s.name},
+                        {"mass_kg", number(s.mass_kg)},
+                        {"polar_inertia_kg_m2", number(s.polar_inertia_kg_m2)},
+                        {"unbalance_eccentricity_m", number(s.unbalance_eccentricity_m)},
+                        {"shaft_radius_m", number(s.shaft_radius_m)},
+                        {"initial_spin_rad_s", number(s.initial_spin_rad_s)}});
+  Json& races = json["races"] = Json::array();
+  for (const auto& r : model.races) races.push_back({{"name", r.name}, {"mass_kg", number(r.mass_kg)}});
+  Json& contacts = json["contacts"] = Json::array();
   for (const auto& c : model.ring_contacts) {
     const int station = model.stationIndex(c.station);
-    json.beginObject()
-        .member("name", c.name)
-        .member("station", c.station)
-        .member("race", c.race)
-        .member("radial_clearance_m", c.radial_clearance_m)
-        .member("shaft_radius_m", station >= 0 ? model.stations[station].shaft_radius_m : 0.0)
-        .member("normal_law", keyword(c.normal_law))
-        .member("contact_stiffness", c.contact_stiffness)
-        .member("hertz_exponent", c.hertz_exponent)
-        .member("contact_damping_N_s_m", c.contact_damping_N_s_m)
-        .member("friction_law", keyword(c.friction_law))
-        .member("static_friction", c.static_friction)
-        .member("kinetic_friction", c.kinetic_friction)
-        .endObject();
+    contacts.push_back(
+        {{"name", c.name},
+         {"station", c.station},
+         {"race", c.race},
+         {"radial_clearance_m", number(c.radial_clearance_m)},
+         {"shaft_radius_m", number(station >= 0 ? model.stations[station].shaft_radius_m : 0.0)},
+         {"normal_law", keyword(c.normal_law)},
+         {"contact_stiffness", number(c.contact_stiffness)},
+         {"hertz_exponent", number(c.hertz_exponent)},
+         {"contact_damping_N_s_m", number(c.contact_damping_N_s_m)},
+         {"friction_law", keyword(c.friction_law)},
+         {"static_friction", number(c.static_friction)},
+         {"kinetic_friction", number(c.kinetic_friction)}});
   }
-  json.endArray();
-  json.key("race_supports").beginArray();
+  Json& supports = json["race_supports"] = Json::array();
   for (const auto& s : model.race_supports)
-    json.beginObject()
-        .member("name", s.name)
-        .member("race", s.race)
-        .member("stiffness_N_m", s.stiffness_N_m)
-        .member("damping_N_s_m", s.damping_N_s_m)
-        .endObject();
-  json.endArray();
-  json.key("failures").beginArray();
-  for (const auto& f : model.failures) {
-    json.beginObject().member("time_s", f.time_s).key("elements").beginArray();
-    for (const auto& e : f.elements) json.value(e);
-    json.endArray().endObject();
-  }
-  json.endArray();
-  json.endObject();
+    supports.push_back({{"name", s.name},
+                        {"race", s.race},
+                        {"stiffness_N_m", number(s.stiffness_N_m)},
+                        {"damping_N_s_m", number(s.damping_N_s_m)}});
+  Json& failures = json["failures"] = Json::array();
+  for (const auto& f : model.failures)
+    failures.push_back({{"time_s", number(f.time_s)}, {"elements", f.elements}});
+  return json;
 }
 
 }  // namespace
@@ -192,142 +190,135 @@ std::string contactVerdict(const ContactMetrics& contact) {
 
 void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
                          const Trajectory& trajectory, const DropMetrics& metrics) {
-  JsonWriter json(out);
-  json.beginObject();
-  json.member("format", kFormat)
-      .member("title", model.title)
-      .member("source_file", model.source_file)
-      .member("parameters", describeKeyParameters(model));
-
+  Json json = Json::object();
   const auto& stats = trajectory.statistics;
-  json.key("run").beginObject()
-      .member("engine", stats.engine)
-      .member("integrator", stats.integrator)
-      .member("wall_time_s", stats.wall_time_s)
-      .member("steps_taken", stats.steps_taken)
-      .member("rhs_evaluations", stats.rhs_evaluations)
-      .member("samples", static_cast<long long>(trajectory.samples.size()))
-      .member("end_time_s", trajectory.samples.empty() ? 0.0 : trajectory.samples.back().time_s)
-      .endObject();
+  json["format"] = kFormat;
+  json["run_id"] = stats.run_id.empty() ? Json(nullptr) : Json(stats.run_id);
+  json["rotordrop_version"] = rotordropVersion();
+  const std::string revision = gitRevision();
+  json["git_revision"] = revision.empty() ? Json(nullptr) : Json(revision);
+  json["title"] = model.title;
+  json["source_file"] = model.source_file;
+  json["parameters"] = describeKeyParameters(model);
 
-  writeModelBlock(json, model, metrics);
+  json["run"] = {
+      {"engine", stats.engine},
+      {"integrator", stats.integrator},
+      {"wall_time_s", number(stats.wall_time_s)},
+      {"steps_taken", stats.steps_taken},
+      {"rhs_evaluations", stats.rhs_evaluations},
+      {"samples", static_cast<long long>(trajectory.samples.size())},
+      {"end_time_s", number(trajectory.samples.empty() ? 0.0 : trajectory.samples.back().time_s)}};
+
+  Json& warnings = json["warnings"] = Json::array();
+  for (const auto& w : metrics.warnings)
+    warnings.push_back({{"code", w.code},
+                        {"element", w.element},
+                        {"time_s", number(w.time_s)},
+                        {"message", w.message}});
+
+  json["model"] = modelBlock(model, metrics);
 
   const auto& t = metrics.settings.whirl;
-  json.key("thresholds").beginObject()
-      .member("contact_force_threshold_N", t.contact_force_threshold_N)
-      .member("angle_radius_fraction", t.angle_radius_fraction)
-      .member("min_whirl_revolutions", t.min_whirl_revolutions)
-      .member("min_whirl_contact_fraction", t.min_whirl_contact_fraction)
-      .member("rest_contact_fraction", t.rest_contact_fraction)
-      .member("rest_max_angle_from_bottom_deg", t.rest_max_angle_from_bottom_rad * 180 / kPi)
-      .member("spin_up_fraction", metrics.settings.spin_up_fraction)
-      .endObject();
+  json["thresholds"] = {
+      {"contact_force_threshold_N", number(t.contact_force_threshold_N)},
+      {"angle_radius_fraction", number(t.angle_radius_fraction)},
+      {"min_whirl_revolutions", number(t.min_whirl_revolutions)},
+      {"min_whirl_contact_fraction", number(t.min_whirl_contact_fraction)},
+      {"rest_contact_fraction", number(t.rest_contact_fraction)},
+      {"rest_max_angle_from_bottom_deg", number(t.rest_max_angle_from_bottom_rad * 180 / kPi)},
+      {"spin_up_fraction", number(metrics.settings.spin_up_fraction)}};
 
-  json.key("windows").beginArray();
-  for (const auto& w : metrics.windows) {
-    json.beginObject();
-    writeWindow(json, w);
-    json.endObject();
-  }
-  json.endArray();
+  Json& windows = json["windows"] = Json::array();
+  for (const auto& w : metrics.windows) windows.push_back(windowJson(w));
 
-  json.key("contacts").beginArray();
+  Json& contacts = json["contacts"] = Json::array();
   for (const auto& c : metrics.contacts) {
-    json.beginObject()
-        .member("name", c.name)
-        .member("station", c.station)
-        .member("race", c.race)
-        .member("radial_clearance_m", c.radial_clearance_m)
-        .member("touched", c.touched)
-        .member("first_contact_time_s", c.first_contact_time_s)
-        .member("impact_count", c.impact_count)
-        .member("peak_normal_force_N", c.peak_normal_force_N)
-        .member("peak_normal_force_time_s", c.peak_normal_force_time_s)
-        .member("mean_normal_force_in_contact_N", c.mean_normal_force_in_contact_N)
-        .member("median_impact_peak_N", c.median_impact_peak_N)
-        .member("first_impact_peak_N", c.first_impact_peak_N)
-        .member("peak_penetration_m", c.peak_penetration_m)
-        .member("contact_fraction", c.contact_fraction)
-        .member("last_impact_time_s", c.last_impact_time_s)
-        .member("settled_since_s", c.settled_since_s)
-        .member("friction_energy_J", c.friction_energy_J)
-        .member("race_peak_spin_rad_s", c.race_peak_spin_rad_s)
-        .member("race_final_spin_rad_s", c.race_final_spin_rad_s)
-        .member("race_spin_up_time_s", c.race_spin_up_time_s)
-        .member("final_surface_speed_ratio", c.final_surface_speed_ratio)
-        .member("verdict", contactVerdict(c));
-    json.key("windows").beginArray();
+    Json contact = {{"name", c.name},
+                    {"station", c.station},
+                    {"race", c.race},
+                    {"radial_clearance_m", number(c.radial_clearance_m)},
+                    {"touched", c.touched},
+                    {"first_contact_time_s", number(c.first_contact_time_s)},
+                    {"impact_count", c.impact_count},
+                    {"peak_normal_force_N", number(c.peak_normal_force_N)},
+                    {"peak_normal_force_time_s", number(c.peak_normal_force_time_s)},
+                    {"mean_normal_force_in_contact_N", number(c.mean_normal_force_in_contact_N)},
+                    {"median_impact_peak_N", number(c.median_impact_peak_N)},
+                    {"first_impact_peak_N", number(c.first_impact_peak_N)},
+                    {"peak_penetration_m", number(c.peak_penetration_m)},
+                    {"contact_fraction", number(c.contact_fraction)},
+                    {"last_impact_time_s", number(c.last_impact_time_s)},
+                    {"settled_since_s", number(c.settled_since_s)},
+                    {"friction_energy_J", number(c.friction_energy_J)},
+                    {"race_peak_spin_rad_s", number(c.race_peak_spin_rad_s)},
+                    {"race_final_spin_rad_s", number(c.race_final_spin_rad_s)},
+                    {"race_spin_up_time_s", number(c.race_spin_up_time_s)},
+                    {"final_surface_speed_ratio", number(c.final_surface_speed_ratio)},
+                    {"verdict", contactVerdict(c)}};
+    Json& contact_windows = contact["windows"] = Json::array();
     for (const auto& w : c.windows) {
-      json.beginObject();
-      writeWindow(json, w.window);
-      json.member("samples", w.sample_count)
-          .member("contact_fraction", w.contact_fraction)
-          .member("impact_count", w.impact_count)
-          .member("peak_normal_force_N", w.peak_normal_force_N)
-          .member("mean_normal_force_N", w.mean_normal_force_N)
-          .member("peak_penetration_m", w.peak_penetration_m);
-      writeWhirl(json, w.whirl);
-      json.endObject();
+      Json entry = windowJson(w.window);
+      entry["samples"] = w.sample_count;
+      entry["contact_fraction"] = number(w.contact_fraction);
+      entry["impact_count"] = w.impact_count;
+      entry["peak_normal_force_N"] = number(w.peak_normal_force_N);
+      entry["mean_normal_force_N"] = number(w.mean_normal_force_N);
+      entry["peak_penetration_m"] = number(w.peak_penetration_m);
+      addWhirl(entry, w.whirl);
+      contact_windows.push_back(std::move(entry));
     }
-    json.endArray().endObject();
+    contacts.push_back(std::move(contact));
   }
-  json.endArray();
 
-  json.key("stations").beginArray();
+  Json& stations = json["stations"] = Json::array();
   for (const auto& s : metrics.stations) {
-    json.beginObject()
-        .member("name", s.name)
-        .member("contact", s.contact)
-        .member("radial_clearance_m", s.radial_clearance_m)
-        .member("max_radius_m", s.max_radius_m)
-        .member("max_radius_over_clearance", s.max_radius_over_clearance)
-        .member("max_relative_radius_over_clearance", s.max_relative_radius_over_clearance)
-        .member("initial_spin_rad_s", s.initial_spin_rad_s)
-        .member("final_spin_rad_s", s.final_spin_rad_s);
-    json.key("windows").beginArray();
+    Json station = {{"name", s.name},
+                    {"contact", s.contact},
+                    {"radial_clearance_m", number(s.radial_clearance_m)},
+                    {"max_radius_m", number(s.max_radius_m)},
+                    {"max_radius_over_clearance", number(s.max_radius_over_clearance)},
+                    {"max_relative_radius_over_clearance", number(s.max_relative_radius_over_clearance)},
+                    {"initial_spin_rad_s", number(s.initial_spin_rad_s)},
+                    {"final_spin_rad_s", number(s.final_spin_rad_s)}};
+    Json& station_windows = station["windows"] = Json::array();
     for (const auto& w : s.windows) {
-      json.beginObject();
-      writeWindow(json, w.window);
-      json.member("max_radius_m", w.max_radius_m)
-          .member("max_radius_over_clearance", w.max_radius_over_clearance)
-          .member("max_relative_radius_over_clearance", w.max_relative_radius_over_clearance)
-          .member("rms_motion_m", w.rms_motion_m)
-          .endObject();
+      Json entry = windowJson(w.window);
+      entry["max_radius_m"] = number(w.max_radius_m);
+      entry["max_radius_over_clearance"] = number(w.max_radius_over_clearance);
+      entry["max_relative_radius_over_clearance"] = number(w.max_relative_radius_over_clearance);
+      entry["rms_motion_m"] = number(w.rms_motion_m);
+      station_windows.push_back(std::move(entry));
     }
-    json.endArray().endObject();
+    stations.push_back(std::move(station));
   }
-  json.endArray();
 
   const auto& rotor = metrics.rotor;
-  json.key("rotor").beginObject()
-      .member("initial_spin_rad_s", rotor.initial_spin_rad_s)
-      .member("spin_at_drop_rad_s", rotor.spin_at_drop_rad_s)
-      .member("final_spin_rad_s", rotor.final_spin_rad_s)
-      .member("speed_loss_rad_s", rotor.speed_loss_rad_s)
-      .member("speed_loss_fraction", rotor.speed_loss_fraction)
-      .endObject();
+  json["rotor"] = {{"initial_spin_rad_s", number(rotor.initial_spin_rad_s)},
+                   {"spin_at_drop_rad_s", number(rotor.spin_at_drop_rad_s)},
+                   {"final_spin_rad_s", number(rotor.final_spin_rad_s)},
+                   {"speed_loss_rad_s", number(rotor.speed_loss_rad_s)},
+                   {"speed_loss_fraction", number(rotor.speed_loss_fraction)}};
 
-  json.key("final_state").beginObject();
+  Json& final_state = json["final_state"] = Json::object();
   if (!trajectory.samples.empty()) {
     const auto& last = trajectory.samples.back();
-    json.member("time_s", last.time_s);
-    auto bodies = [&](const char* key, const std::vector<std::string>& names,
-                      const std::vector<BodySample>& samples) {
-      json.key(key).beginArray();
+    final_state["time_s"] = number(last.time_s);
+    auto bodies = [&](const std::vector<std::string>& names, const std::vector<BodySample>& samples) {
+      Json list = Json::array();
       for (std::size_t i = 0; i < samples.size() && i < names.size(); ++i)
-        json.beginObject()
-            .member("name", names[i])
-            .member("x_m", samples[i].x_m)
-            .member("y_m", samples[i].y_m)
-            .member("spin_rad_s", samples[i].spin_rad_s)
-            .endObject();
-      json.endArray();
+        list.push_back({{"name", names[i]},
+                        {"x_m", number(samples[i].x_m)},
+                        {"y_m", number(samples[i].y_m)},
+                        {"spin_rad_s", number(samples[i].spin_rad_s)}});
+      return list;
     };
-    bodies("stations", trajectory.station_names, last.stations);
-    bodies("races", trajectory.race_names, last.races);
+    final_state["stations"] = bodies(trajectory.station_names, last.stations);
+    final_state["races"] = bodies(trajectory.race_names, last.races);
   }
-  json.endObject();
-  json.endObject();
+  // Invalid UTF-8 (a model title in another encoding) is replaced rather
+  // than failing the run after the simulation is done.
+  out << json.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
 void printRunSummary(std::ostream& out, const ModelDescription& model,
@@ -353,48 +344,153 @@ void printRunSummary(std::ostream& out, const ModelDescription& model,
                   s.max_relative_radius_over_clearance);
   }
   for (const auto& c : metrics.contacts) out << "  " << contactVerdict(c) << '\n';
+  for (const auto& w : metrics.warnings) {
+    out << "  warning [" << w.code << "]";
+    if (!w.element.empty()) out << ' ' << w.element;
+    if (!std::isnan(w.time_s)) out << format(" at t = %.6g s", w.time_s);
+    std::string message = w.message;
+    std::replace(message.begin(), message.end(), '\n', ' ');  // one line per warning
+    out << ": " << message << '\n';
+  }
 }
 
-ResultsInfo readResultsInfo(const std::string& summary_json_path) {
-  std::ifstream file(summary_json_path);
-  if (!file)
-    throw std::runtime_error(summary_json_path + ": cannot open (expected the summary.json "
-                             "that 'rotordrop run --out DIR' writes)");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  const JsonValue root = parseJson(buffer.str(), summary_json_path);
+namespace {
+
+// Thrown from the parser callback to stop at the depth limit.
+struct TooDeep {};
+
+// Typed access to a parsed summary that names the member on failure, e.g.
+// "model.contacts[1].race: expected a string, found number".
+const nlohmann::json& member(const nlohmann::json& object, const char* name, const std::string& path) {
+  if (!object.is_object())
+    throw std::runtime_error((path.empty() ? std::string("the document") : path) +
+                             ": expected an object, found " + object.type_name());
+  const auto found = object.find(name);
+  if (found == object.end())
+    throw std::runtime_error("missing member '" + (path.empty() ? "" : path + ".") + name + "'");
+  return *found;
+}
+
+std::string stringValue(const nlohmann::json& value, const std::string& path) {
+  if (!value.is_string()) throw std::runtime_error(path + ": expected a string, found " + value.type_name());
+  return value.get<std::string>();
+}
+
+// null reads as NaN; what the figures compute with must be finite unless
+// allow_null.
+double finiteNumber(const nlohmann::json& value, const std::string& path, bool allow_null = false) {
+  if (value.is_null() && allow_null) return std::numeric_limits<double>::quiet_NaN();
+  if (!value.is_number()) throw std::runtime_error(path + ": expected a number, found " + value.type_name());
+  const double number = value.get<double>();
+  if (!std::isfinite(number)) throw std::runtime_error(path + ": not a finite number");
+  return number;
+}
+
+const nlohmann::json& list(const nlohmann::json& value, const std::string& path) {
+  if (!value.is_array()) throw std::runtime_error(path + ": expected an array, found " + value.type_name());
+  return value;
+}
+
+std::string readWholeFile(const std::string& path, std::uintmax_t max_bytes) {
+  requireRegularFile(path, max_bytes);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path + ": cannot open");
+  // At most one byte past the limit: the file may have grown since the check.
+  std::string content(static_cast<std::size_t>(max_bytes) + 1, '\0');
+  file.read(&content[0], static_cast<std::streamsize>(content.size()));
+  if (file.bad()) throw std::runtime_error(path + ": read error");
+  content.resize(static_cast<std::size_t>(file.gcount()));
+  if (content.size() > max_bytes)
+    throw std::runtime_error(path + ": larger than the " + std::to_string(max_bytes) +
+                             " bytes a summary may have");
+  return content;
+}
+
+nlohmann::json parseSummaryText(const std::string& text, const std::string& source_name) {
+  // The DOM and whatever walks it recurse per nesting level, so a hostile
+  // file of a million '[' must be stopped while it is parsed.
+  const auto limit_depth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    if ((event == nlohmann::json::parse_event_t::object_start ||
+         event == nlohmann::json::parse_event_t::array_start) &&
+        depth >= kMaxJsonDepth)
+      throw TooDeep{};
+    return true;
+  };
   try {
-    if (!root.has("format") || root.at("format").asString() != kFormat)
+    return nlohmann::json::parse(text, limit_depth);
+  } catch (const TooDeep&) {
+    throw std::runtime_error(source_name + ": JSON nested deeper than " +
+                             std::to_string(kMaxJsonDepth) +
+                             " levels: not a summary rotordrop wrote");
+  } catch (const nlohmann::json::exception& error) {
+    // parse_error, but also out_of_range for a number beyond double (1e999).
+    throw std::runtime_error(source_name + ": not valid JSON: " + error.what());
+  }
+}
+
+}  // namespace
+
+ResultsInfo readResultsInfo(const std::string& summary_json_path) {
+  std::string content;
+  try {
+    content = readWholeFile(summary_json_path, kMaxSummaryJsonBytes);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(std::string(error.what()) +
+                             " (expected the summary.json that 'rotordrop run --out DIR' writes)");
+  }
+  const nlohmann::json root = parseSummaryText(content, summary_json_path);
+  try {
+    const auto format = root.is_object() ? root.find("format") : root.end();
+    if (format == root.end() || !format->is_string() ||
+        (*format != kFormat && *format != kPreviousFormat))
       throw std::runtime_error(std::string("not a rotordrop summary (member \"format\" is not \"") +
-                               kFormat + "\")");
+                               kFormat + "\" or \"" + kPreviousFormat + "\")");
     ResultsInfo info;
-    info.title = root.at("title").asString();
-    info.parameters = root.at("parameters").asString();
-    const auto& run = root.at("run");
-    info.engine = run.at("engine").asString();
-    info.integrator = run.at("integrator").asString();
-    info.end_time_s = run.at("end_time_s").asNumber();
-    const auto& model = root.at("model");
-    const auto& gravity = model.at("gravity_m_s2").asArray();
-    if (gravity.size() < 2) throw std::runtime_error("model.gravity_m_s2 needs 3 numbers");
-    info.gravity_x_m_s2 = gravity[0].asNumber();
-    info.gravity_y_m_s2 = gravity[1].asNumber();
-    info.drop_time_s = model.at("drop_time_s").asNumber();
-    for (const auto& s : model.at("stations").asArray())
-      info.station_names.push_back(s.at("name").asString());
-    for (const auto& r : model.at("races").asArray())
-      info.race_names.push_back(r.at("name").asString());
-    for (const auto& c : model.at("contacts").asArray()) {
+    info.format = format->get<std::string>();
+    // Format 1 had no run id and version; format 2 writes null when unknown.
+    if (root.contains("run_id") && !root["run_id"].is_null())
+      info.run_id = stringValue(root["run_id"], "run_id");
+    if (root.contains("rotordrop_version") && !root["rotordrop_version"].is_null())
+      info.rotordrop_version = stringValue(root["rotordrop_version"], "rotordrop_version");
+    info.title = stringValue(member(root, "title", ""), "title");
+    info.parameters = stringValue(member(root, "parameters", ""), "parameters");
+    const auto& run = member(root, "run", "");
+    info.engine = stringValue(member(run, "engine", "run"), "run.engine");
+    info.integrator = stringValue(member(run, "integrator", "run"), "run.integrator");
+    info.end_time_s = finiteNumber(member(run, "end_time_s", "run"), "run.end_time_s");
+    const auto& model = member(root, "model", "");
+    const auto& gravity = list(member(model, "gravity_m_s2", "model"), "model.gravity_m_s2");
+    if (gravity.size() != 3) throw std::runtime_error("model.gravity_m_s2 needs 3 numbers");
+    info.gravity_x_m_s2 = finiteNumber(gravity[0], "model.gravity_m_s2[0]");
+    info.gravity_y_m_s2 = finiteNumber(gravity[1], "model.gravity_m_s2[1]");
+    info.drop_time_s = finiteNumber(member(model, "drop_time_s", "model"), "model.drop_time_s", true);
+    const auto& stations = list(member(model, "stations", "model"), "model.stations");
+    for (std::size_t i = 0; i < stations.size(); ++i) {
+      const std::string path = "model.stations[" + std::to_string(i) + "]";
+      info.station_names.push_back(stringValue(member(stations[i], "name", path), path + ".name"));
+    }
+    const auto& races = list(member(model, "races", "model"), "model.races");
+    for (std::size_t i = 0; i < races.size(); ++i) {
+      const std::string path = "model.races[" + std::to_string(i) + "]";
+      info.race_names.push_back(stringValue(member(races[i], "name", path), path + ".name"));
+    }
+    const auto& contacts = list(member(model, "contacts", "model"), "model.contacts");
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const std::string path = "model.contacts[" + std::to_string(i) + "]";
+      const auto& c = contacts[i];
       ResultsInfo::Contact contact;
-      contact.name = c.at("name").asString();
-      contact.station = c.at("station").asString();
-      contact.race = c.at("race").asString();
-      contact.radial_clearance_m = c.at("radial_clearance_m").asNumber();
-      contact.shaft_radius_m = c.at("shaft_radius_m").asNumber();
+      contact.name = stringValue(member(c, "name", path), path + ".name");
+      contact.station = stringValue(member(c, "station", path), path + ".station");
+      contact.race = stringValue(member(c, "race", path), path + ".race");
+      contact.radial_clearance_m =
+          finiteNumber(member(c, "radial_clearance_m", path), path + ".radial_clearance_m");
+      contact.shaft_radius_m = finiteNumber(member(c, "shaft_radius_m", path), path + ".shaft_radius_m");
       info.contacts.push_back(contact);
     }
     return info;
   } catch (const std::runtime_error& error) {
+    throw std::runtime_error(summary_json_path + ": " + error.what());
+  } catch (const nlohmann::json::exception& error) {
     throw std::runtime_error(summary_json_path + ": " + error.what());
   }
 }

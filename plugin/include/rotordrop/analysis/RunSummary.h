@@ -3,10 +3,13 @@
 // (machine-readable, and all the plot command needs besides trajectory.csv)
 // and printed as a few lines with a verdict per bearing.
 //
-// summary.json layout (format "rotordrop-summary-1"):
+// summary.json layout (format "rotordrop-summary-2"; docs/results-format.md):
+//   format, run_id (null if the run has none), rotordrop_version,
+//   git_revision (null if unknown),
 //   title, source_file, parameters (one line of key parameters),
 //   run {engine, integrator, wall_time_s, steps_taken, rhs_evaluations,
 //        samples, end_time_s},
+//   warnings[{code, element, time_s, message}] (DropMetrics::warnings),
 //   model {gravity_m_s2, drop_time_s, stations[{name, mass_kg,
 //          shaft_radius_m, initial_spin_rad_s}], races[{name, mass_kg}],
 //          contacts[{name, station, race, radial_clearance_m, shaft_radius_m,
@@ -15,8 +18,10 @@
 //   thresholds {...}, windows[{label, start_s, end_s}],
 //   contacts[{name, ..., verdict, windows[{..., motion, whirl_frequency_Hz}]}],
 //   stations[...], rotor {...}, final_state {stations[...], races[...]}.
-// NaN (e.g. "never touched") is written as null.
+// NaN (e.g. "never touched") is written as null. Format 2 adds run_id,
+// rotordrop_version, git_revision and warnings to format 1, which is still read.
 
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -31,8 +36,10 @@ namespace rotordrop {
 void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
                          const Trajectory& trajectory, const DropMetrics& metrics);
 
-/// Prints the run's cost, the rotor's speed loss and one verdict line per
-/// contact, e.g. "aux1 (M1 in race1): backward whirl at 48 Hz after 0.2 s; ...".
+/// Prints the run's cost, the rotor's speed loss, one verdict line per
+/// contact, e.g. "aux1 (M1 in race1): backward whirl at 48 Hz after 0.2 s; ...",
+/// and one line per validity warning:
+/// "warning [code] element at t = 0.15 s: message".
 void printRunSummary(std::ostream& out, const ModelDescription& model,
                      const Trajectory& trajectory, const DropMetrics& metrics);
 
@@ -52,6 +59,9 @@ struct ResultsInfo {
     double radial_clearance_m = 0;
     double shaft_radius_m = 0;
   };
+  std::string format;  // "rotordrop-summary-2" (or -1 for older folders)
+  std::string run_id;  // empty if the summary has none (format 1, or no id)
+  std::string rotordrop_version;  // empty if unknown
   std::string title;
   std::string parameters;
   std::string engine, integrator;
@@ -62,8 +72,13 @@ struct ResultsInfo {
   std::vector<Contact> contacts;
 };
 
+/// Largest summary.json readResultsInfo accepts (a real one is a few tens of kB).
+constexpr std::uintmax_t kMaxSummaryJsonBytes = std::uintmax_t{16} << 20;
+
 /// Reads summary.json; throws std::runtime_error naming the file and what is
-/// missing if it is not a summary this writer produced.
+/// wrong if it is not a regular file of at most kMaxSummaryJsonBytes, is
+/// nested deeper than 64 levels, is not JSON, or is not a summary this writer
+/// produced (missing members, wrong types, numbers that are not finite).
 ResultsInfo readResultsInfo(const std::string& summary_json_path);
 
 }  // namespace rotordrop
