@@ -6,12 +6,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -45,18 +47,52 @@ Columns columnsOf(const ResultsInfo& info) {
   return {info.station_names.size(), info.race_names.size(), info.contacts.size()};
 }
 
-// A double-quoted gnuplot string literal.
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
+bool isControl(char c) {
+  const auto byte = static_cast<unsigned char>(c);
+  return byte < 0x20 || byte == 0x7f;
+}
+
+// Text from a model or a summary.json (which anyone may have sent) as a
+// gnuplot string literal. Single-quoted, because gnuplot runs `...` as a
+// shell command inside double quotes but substitutes nothing inside single
+// quotes, where only '' (one quote) is special. Control characters become
+// spaces: a newline would end the command and start a new one from the
+// text. The terminals are noenhanced, so {}^_@& are drawn as they are.
+// (Not named "quoted": for a non-const std::string, ADL would pick
+// std::quoted, which writes a double-quoted string.)
+std::string gnuplotString(const std::string& text) {
+  std::string out = "'";
   for (const char c : text) {
-    if (c == '\n') {
-      out += "\\n";  // gnuplot reads \n in double quotes as a line break
-      continue;
-    }
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (isControl(c)) out += ' ';
+    else if (c == '\'') out += "''";
+    else out += c;
   }
-  return out + "\"";
+  return out + "'";
+}
+
+// Lines of user text as one gnuplot string expression with line breaks.
+std::string quotedLines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (std::size_t i = 0; i < lines.size(); ++i) out += (i ? " . \"\\n\" . " : "") + gnuplotString(lines[i]);
+  return out;
+}
+
+// User text in a comment line of the data file (a newline would turn the
+// rest into a data row), and in messages (no terminal control sequences).
+std::string printable(const std::string& text) {
+  std::string out = text;
+  std::replace_if(out.begin(), out.end(), isControl, ' ');
+  return out;
+}
+
+// A station's name for a comment of the script. Comments are outside any
+// string, and gnuplot versions differ in what they substitute there, so only
+// a plain name is written as it is.
+std::string commentName(const std::string& name, std::size_t index) {
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ' ';
+  });
+  return plain ? name : "station " + std::to_string(index + 1);
 }
 
 // The orbit is drawn with gravity pointing down the page: the coordinate
@@ -95,11 +131,6 @@ bool isDirectory(const std::string& path) {
   return ::stat(path.c_str(), &status) == 0 && S_ISDIR(status.st_mode);
 }
 
-long fileSize(const std::string& path) {
-  struct stat status {};
-  return ::stat(path.c_str(), &status) == 0 ? static_cast<long>(status.st_size) : -1;
-}
-
 std::string joinPath(const std::string& dir, const std::string& name) {
   if (dir.empty()) return name;
   return dir.back() == '/' ? dir + name : dir + "/" + name;
@@ -124,7 +155,7 @@ int runInDirectory(const std::string& program, const std::string& argument,
   const pid_t child = ::fork();
   if (child < 0) return -1;
   if (child == 0) {
-    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
     if (log >= 0) {
       ::dup2(log, STDOUT_FILENO);
       ::dup2(log, STDERR_FILENO);
@@ -199,20 +230,20 @@ std::string findExecutableOnPath(const std::string& program) {
 
 void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajectory& trajectory) {
   const Columns columns = columnsOf(info);
-  out << "# rotordrop figure data: " << info.title << "\n# columns:";
+  out << "# rotordrop figure data: " << printable(info.title) << "\n# columns:";
   out << " 1 t [s]";
   for (std::size_t s = 0; s < info.station_names.size(); ++s) {
-    const auto& name = info.station_names[s];
+    const auto name = printable(info.station_names[s]);
     out << ", " << columns.stationX(s) << ' ' << name << ".x [um], " << columns.stationY(s) << ' '
         << name << ".y [um], " << columns.stationSpin(s) << ' ' << name << ".spin [rpm]";
   }
   for (std::size_t r = 0; r < info.race_names.size(); ++r) {
-    const auto& name = info.race_names[r];
+    const auto name = printable(info.race_names[r]);
     out << ", " << columns.raceX(r) << ' ' << name << ".x [um], " << columns.raceY(r) << ' '
         << name << ".y [um], " << columns.raceSpin(r) << ' ' << name << ".spin [rpm]";
   }
   for (std::size_t c = 0; c < info.contacts.size(); ++c) {
-    const auto& name = info.contacts[c].name;
+    const auto name = printable(info.contacts[c].name);
     out << ", " << columns.contactForce(c) << ' ' << name << ".normal_force [kN], "
         << columns.contactPenetration(c) << ' ' << name << ".penetration [um]";
   }
@@ -250,13 +281,14 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
          "# contact force against time - and a last row with race and rotor spin.\n"
          "# Orbits are drawn with gravity pointing down the page.\n\n";
   out << "set encoding utf8\n";
-  out << "data = " << quoted(data_file_name) << '\n';
+  out << "data = " << gnuplotString(data_file_name) << '\n';
   out << "t_drop = " << (has_drop ? info.drop_time_s : 0.0) << "  # s, first failure\n";
   out << "t_end = " << info.end_time_s << "  # s\n";
   out << "if (!exists(\"formats\")) formats = \"png svg\"\n";
-  out << "title_text = " << quoted(info.title + (info.parameters.empty() ? "" : "\n" + info.parameters) +
-                                   "\n" + info.engine + " engine, " + info.integrator)
-      << "\n\n";
+  std::vector<std::string> title_lines{info.title};
+  if (!info.parameters.empty()) title_lines.push_back(info.parameters);
+  title_lines.push_back(info.engine + " engine, " + info.integrator);
+  out << "title_text = " << quotedLines(title_lines) << "\n\n";
 
   const char* horizontal_name = axes.vertical_is_x ? "y" : "x";
   const char* vertical_name = axes.vertical_is_x ? "x" : "y";
@@ -308,7 +340,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     if (contact && !contact->race.empty())
       for (std::size_t r = 0; r < info.race_names.size(); ++r)
         if (info.race_names[r] == contact->race) race = static_cast<int>(r);
-    out << "\n  # ---- " << name << " ----\n";
+    out << "\n  # ---- " << commentName(name, s) << " ----\n";
 
     // 1. Orbit before the drop (or the whole run if nothing fails): equal
     // scales on a square box centred on the orbit, so its shape is true even
@@ -321,18 +353,18 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     if (!(half_span > 1e-6)) half_span = 1.0;  // a body at rest: show +-1 um
     out << origin << "  set size ratio -1 " << size << '\n'
         << "  set xlabel \"" << horizontal_name << " [µm]\"\n"
-        << "  set ylabel " << quoted(vertical_label) << '\n'
+        << "  set ylabel " << gnuplotString(vertical_label) << '\n'
         << "  set xrange [" << h_mid - half_span << ":" << h_mid + half_span << "]\n";
     if (axes.reverse_vertical)
       out << "  set yrange [" << v_mid + half_span << ":" << v_mid - half_span << "]\n";
     else
       out << "  set yrange [" << v_mid - half_span << ":" << v_mid + half_span << "]\n";
     if (has_drop) {
-      out << "  set title " << quoted(name + " orbit before the drop") << " . sprintf(\" (0 - %g s)\", t_drop)\n";
+      out << "  set title " << gnuplotString(name + " orbit before the drop") << " . sprintf(\" (0 - %g s)\", t_drop)\n";
       out << "  plot data using (($1 < t_drop) ? $" << h << " : NaN):" << v
           << " with lines lc rgb \"#1f5fa8\" notitle\n";
     } else {
-      out << "  set title " << quoted(name + " orbit (whole run)") << '\n';
+      out << "  set title " << gnuplotString(name + " orbit (whole run)") << '\n';
       out << "  plot data using " << h << ':' << v << " with lines lc rgb \"#1f5fa8\" notitle\n";
     }
 
@@ -344,7 +376,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     std::string title = name + (has_drop ? " orbit after the drop" : " orbit");
     if (contact)
       title += ", clearance " + std::to_string(static_cast<long>(std::lround(c_um))) + " µm";
-    out << origin << "  set size ratio -1 " << size << "\n  set title " << quoted(title) << '\n';
+    out << origin << "  set size ratio -1 " << size << "\n  set title " << gnuplotString(title) << '\n';
     if (extent > 0) {
       const double step = niceStep(extent);
       out << "  set xtics " << step << "\n  set ytics " << step << '\n';
@@ -359,15 +391,15 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     if (race >= 0)
       out << "data using (($1 >= t_drop) ? $" << race_horizontal(race) << " : NaN):"
           << race_vertical(race) << " with lines lc rgb \"#a0a0a0\" title "
-          << quoted(info.race_names[race] + " centre") << ", \\\n       ";
+          << gnuplotString(info.race_names[race] + " centre") << ", \\\n       ";
     out << "data using (($1 >= t_drop) ? $" << h << " : NaN):" << v
-        << " with lines lc rgb \"#1f5fa8\" title " << quoted(name + " centre") << '\n';
+        << " with lines lc rgb \"#1f5fa8\" title " << gnuplotString(name + " centre") << '\n';
     out << "  set autoscale xy\n  set yrange [*:*] noreverse\n  set xtics autofreq\n  set ytics autofreq\n";
 
     // 3. x and y against time.
     std::tie(origin, size) = place(2, row, 1);
     out << origin << "  set size noratio " << size << '\n'
-        << "  set title " << quoted(name + " displacement") << '\n'
+        << "  set title " << gnuplotString(name + " displacement") << '\n'
         << "  set xlabel \"t [s]\"\n  set ylabel \"[µm]\"\n  set xrange [0:t_end]\n";
     if (has_drop)
       out << "  set arrow 1 from t_drop, graph 0 to t_drop, graph 1 nohead dt 2 lc rgb \"gray40\"\n";
@@ -379,7 +411,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     // 4. Normal contact force of every contact at this station.
     std::tie(origin, size) = place(3, row, 1);
     out << origin << "  set size noratio " << size << '\n'
-        << "  set title " << quoted(name + " normal contact force") << '\n'
+        << "  set title " << gnuplotString(name + " normal contact force") << '\n'
         << "  set ylabel \"N [kN]\"\n";
     std::vector<std::size_t> station_contacts;
     for (std::size_t c = 0; c < info.contacts.size(); ++c)
@@ -392,7 +424,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
       for (std::size_t k = 0; k < station_contacts.size(); ++k) {
         const auto c = station_contacts[k];
         out << (k ? ", \\\n       " : "") << "data using 1:" << columns.contactForce(c)
-            << " with lines title " << quoted(info.contacts[c].name);
+            << " with lines title " << gnuplotString(info.contacts[c].name);
       }
       out << '\n';
     }
@@ -414,7 +446,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     out << "  plot ";
     for (std::size_t r = 0; r < info.race_names.size(); ++r)
       out << (r ? ", \\\n       " : "") << "data using 1:" << columns.raceSpin(r)
-          << " with lines title " << quoted(info.race_names[r]);
+          << " with lines title " << gnuplotString(info.race_names[r]);
     out << '\n';
   }
   std::tie(origin, size) = place(2, spin_row, 2);
@@ -422,7 +454,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
       << "  set title \"rotor spin\"\n  set ylabel \"[rpm]\"\n  plot ";
   for (std::size_t s = 0; s < station_rows; ++s)
     out << (s ? ", \\\n       " : "") << "data using 1:" << columns.stationSpin(s)
-        << " with lines title " << quoted(info.station_names[s]);
+        << " with lines title " << gnuplotString(info.station_names[s]);
   out << "\n  unset arrow 1\n  unset multiplot\n  set output\n}\n";
 }
 
@@ -437,27 +469,88 @@ void writeFigureScript(std::ostream& out, const ResultsInfo& info, const Traject
 }
 
 
+namespace {
+
+bool exists(const std::string& path) {
+  struct stat status {};
+  return ::stat(path.c_str(), &status) == 0;
+}
+
+std::string readBinary(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+// Why a figure file gnuplot wrote is not a whole figure, or "" if it is.
+// gnuplot exits with 0 even when the disk fills up under it, leaving an
+// empty or cut-off file, so the files themselves are looked at.
+std::string figureDefect(const std::string& path, bool is_svg) {
+  if (!isFile(path)) return "it was not written";
+  const std::string content = readBinary(path);
+  if (content.empty()) return "it is empty";
+  if (is_svg) {
+    const auto end = content.find_last_not_of(" \t\r\n");
+    if (content.find("<svg") == std::string::npos ||
+        end == std::string::npos || end < 5 || content.compare(end - 5, 6, "</svg>") != 0)
+      return "it does not end with </svg>";
+    return "";
+  }
+  static const std::string signature("\x89PNG\r\n\x1a\n", 8);
+  // The IEND chunk closes every PNG: length 0, "IEND", its CRC.
+  static const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  if (content.compare(0, signature.size(), signature) != 0) return "it is not a PNG file";
+  if (content.size() < signature.size() + iend.size() ||
+      content.compare(content.size() - iend.size(), iend.size(), iend) != 0)
+    return "it is cut off (no IEND chunk at its end)";
+  return "";
+}
+
+}  // namespace
+
 FigureFiles drawDropFigures(const std::string& results_dir) {
+  return drawDropFigures(results_dir, std::cerr);
+}
+
+FigureFiles drawDropFigures(const std::string& results_dir, std::ostream& notes) {
   if (!isDirectory(results_dir))
     throw FigureError("results folder '" + results_dir + "' does not exist");
   const std::string summary = summaryPath(results_dir);
   const std::string csv = trajectoryPath(results_dir);
   for (const auto& required : {summary, csv})
-    if (!isFile(required))
+    if (!exists(required))
       throw FigureError("results folder '" + results_dir + "' is incomplete: " + required +
                         " is missing ('rotordrop run MODEL --out " + results_dir +
                         "' writes summary.json and trajectory.csv)");
 
+  FigureFiles files;
   ResultsInfo info;
   Trajectory trajectory;
   try {
     info = readResultsInfo(summary);
-    std::ifstream in(csv);
-    trajectory = readTrajectoryCsv(in, csv, info.race_names);
+    trajectory = readTrajectoryCsvFile(csv, info.race_names);
   } catch (const std::runtime_error& error) {
     throw FigureError(error.what());
   }
   if (trajectory.samples.empty()) throw FigureError(csv + ": no samples to plot");
+
+  // Files of two runs side by side (a copied summary, a rerun) would give a
+  // figure whose title describes another run than its curves.
+  const std::string& summary_id = info.run_id;
+  const std::string& csv_id = trajectory.statistics.run_id;
+  if (!summary_id.empty() && !csv_id.empty() && summary_id != csv_id)
+    throw FigureError(csv + " and " + summary + " are from different runs (run id '" +
+                      printable(csv_id) + "' there, '" + printable(summary_id) +
+                      "' here): rerun 'rotordrop run' to get a matching pair");
+  if (summary_id.empty() || csv_id.empty()) {
+    const std::string lacking = summary_id.empty() && csv_id.empty()
+                                    ? "neither " + summary + " nor " + csv + " has a run id"
+                                    : (summary_id.empty() ? summary : csv) + " has no run id";
+    files.notes.push_back(lacking + ", so whether they come from the same run cannot be checked");
+  }
+  for (const auto& note : files.notes) notes << "note: " << note << '\n';
+
   if (trajectory.station_names != info.station_names ||
       trajectory.contact_names.size() != info.contacts.size())
     throw FigureError(csv + " does not match " + summary +
@@ -465,21 +558,29 @@ FigureFiles drawDropFigures(const std::string& results_dir) {
   for (std::size_t c = 0; c < info.contacts.size(); ++c)
     if (trajectory.contact_names[c] != info.contacts[c].name)
       throw FigureError(csv + " does not match " + summary + ": contact " + std::to_string(c) +
-                        " is '" + trajectory.contact_names[c] + "' there, '" +
-                        info.contacts[c].name + "' here");
+                        " is '" + printable(trajectory.contact_names[c]) + "' there, '" +
+                        printable(info.contacts[c].name) + "' here");
 
-  FigureFiles files;
   files.script = joinPath(results_dir, kScriptName);
   files.data = joinPath(results_dir, kDataName);
   files.png = joinPath(results_dir, "drop_figure.png");
   files.svg = joinPath(results_dir, "drop_figure.svg");
   files.log = joinPath(results_dir, kLogName);
+  // Removed first, so that a symbolic link planted under one of these names
+  // in a folder someone sent is replaced, not written through.
+  for (const auto& output : {files.script, files.data, files.png, files.svg, files.log})
+    std::remove(output.c_str());
   {
     std::ofstream data(files.data);
     writeFigureData(data, info, trajectory);
     std::ofstream script(files.script);
     writeFigureScript(script, info, trajectory, kDataName);
-    if (!data || !script) throw FigureError("cannot write into '" + results_dir + "'");
+    // close() flushes: a full disk shows only then.
+    data.close();
+    script.close();
+    if (data.fail() || script.fail())
+      throw FigureError("cannot write " + files.data + " and " + files.script +
+                        " (folder not writable, or the disk is full?)");
   }
 
   const std::string gnuplot = findExecutableOnPath("gnuplot");
@@ -487,17 +588,18 @@ FigureFiles drawDropFigures(const std::string& results_dir) {
     throw FigureError("gnuplot was not found on PATH; install it (Debian: apt install "
                       "gnuplot-nox) and run 'gnuplot " + std::string(kScriptName) + "' in " +
                       results_dir + " (script and data are already written there)");
-  std::remove(files.png.c_str());
-  std::remove(files.svg.c_str());
   const int status = runInDirectory(gnuplot, kScriptName, results_dir, files.log);
   if (status != 0)
     throw FigureError("gnuplot failed (exit status " + std::to_string(status) + ") on " +
                       files.script + "; its last words (" + files.log + "):" +
                       lastLines(files.log, 8));
-  for (const auto& figure : {files.png, files.svg})
-    if (fileSize(figure) <= 0)
-      throw FigureError("gnuplot did not write " + figure + "; see " + files.log +
-                        lastLines(files.log, 8));
+  for (const auto& [figure, is_svg] : {std::pair<std::string, bool>{files.png, false},
+                                       std::pair<std::string, bool>{files.svg, true}}) {
+    const std::string defect = figureDefect(figure, is_svg);
+    if (!defect.empty())
+      throw FigureError("gnuplot did not write " + figure + " completely: " + defect +
+                        " (is the disk full?); see " + files.log + lastLines(files.log, 8));
+  }
   return files;
 }
 

@@ -13,6 +13,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rotordrop/analysis/RunSummary.h"
 #include "rotordrop/trajectory/Trajectory.h"
@@ -25,9 +26,12 @@ class FigureError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Paths of what drawDropFigures wrote.
+/// Paths of what drawDropFigures wrote, and what it noted on the way.
 struct FigureFiles {
   std::string script, data, png, svg, log;
+  /// E.g. that summary.json or trajectory.csv has no run id, so that the two
+  /// could not be checked to come from the same run.
+  std::vector<std::string> notes;
 };
 
 /// Where the results folder's files are, by the layout `rotordrop run --out`
@@ -35,9 +39,15 @@ struct FigureFiles {
 std::string summaryPath(const std::string& results_dir);
 std::string trajectoryPath(const std::string& results_dir);
 
-/// Reads the folder, writes script and data, runs gnuplot. Throws FigureError
-/// if the folder lacks a file, if gnuplot is not on PATH (the script and data
-/// are written first, so they can be run later), or if gnuplot fails.
+/// Reads the folder, writes script and data, runs gnuplot, and checks that
+/// the PNG and SVG are whole files. Throws FigureError if the folder lacks a
+/// file, if summary.json or trajectory.csv cannot be read (see
+/// readResultsInfo, readTrajectoryCsvFile) or carry different run ids, if
+/// gnuplot is not on PATH (the script and data are written first, so they can
+/// be run later), if gnuplot fails, or if a figure is missing, empty or cut
+/// off (a full disk). Notes (FigureFiles::notes) go to `notes` as
+/// "note: ..." lines; the one-argument form writes them to std::cerr.
+FigureFiles drawDropFigures(const std::string& results_dir, std::ostream& notes);
 FigureFiles drawDropFigures(const std::string& results_dir);
 
 /// Full path of an executable found on PATH, or "" if there is none.
