@@ -23,6 +23,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 
 include(GNUInstallDirs)
+# The rotordrop command's option parsing; rotordrop/Version.h (version, git revision).
+find_package(CLI11 CONFIG REQUIRED)
+include(cmake/RotordropVersion.cmake)
 add_subdirectory(plugin)
 add_subdirectory(apps)
 

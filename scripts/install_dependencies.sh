@@ -3,7 +3,7 @@
 # Runs as root (or through sudo when available).
 set -euo pipefail
 packages=(build-essential cmake libsimbody-dev libeigen3-dev libtinyxml2-dev
-          libgtest-dev libbenchmark-dev gnuplot-nox)
+          libgtest-dev libbenchmark-dev gnuplot-nox libcli11-dev)
 missing=()
 for package in "${packages[@]}"; do
   # Any gnuplot on PATH (e.g. the package with X) does for gnuplot-nox.
