@@ -34,6 +34,7 @@ option(ROTORDROP_BUILD_BENCHMARKS "Build the benchmark apps (needs libbenchmark-
 if(ROTORDROP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  target_link_libraries(test_app PRIVATE rotordrop_app_testing)  # see apps/CMakeLists.txt
 endif()
 if(ROTORDROP_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

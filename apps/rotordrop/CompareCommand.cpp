@@ -18,11 +18,13 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "Command.h"
+#include "RunCommand.h"
 #include "rotordrop/analysis/DropMetrics.h"
 #include "rotordrop/direct/DirectEngine.h"
 #include "rotordrop/analysis/TrajectoryComparison.h"
@@ -36,8 +38,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 
-const char* kHelp = R"(usage: rotordrop compare MODEL.xml [options]
-
+const char* const kDescription = R"(
 Runs MODEL in both formulations - the Simbody plugin and the independent
 direct formulation - and reports, as a table and as JSON:
   * before the first impact: the largest difference of every station's
@@ -49,40 +50,18 @@ direct formulation - and reports, as a table and as JSON:
     contact fraction and mean race spin;
   * wall time and right-hand-side evaluations of each engine and their ratio,
     measured in this run.
-The exit code is 1 when a deterministic quantity (or, with --perturbations,
+The exit status is 3 when a deterministic quantity (or, with --perturbations,
 a robust window metric) disagrees beyond its tolerance; every tolerance is
-printed with the value it bounds.
-
-options:
-  --set PATH=VALUE        override a model parameter (repeatable), as for 'run'
-  --out DIR               also write DIR/compare.json and both trajectories
-                          (DIR/simbody.csv, DIR/direct.csv)
-  --json                  print the JSON report on stdout instead of the table
-  --accuracy A            accuracy of both adaptive integrators (default 1e-8;
-                          the comparison is of the formulations, so the
-                          integrators are run tight)
-  --output-interval S     sampling of both runs (default 1e-5 s: a 0.1 ms
-                          grid cannot place a contact to 1 us or catch the
-                          peak of a 0.4 ms contact oscillation)
-  --direct-integrator K   dormand-prince (default) or rk4 (fixed step, the
-                          model's step, default 1e-5 s)
-  --windows A:B[,C:D...]  windows in seconds after the drop (first failure
-                          time), default 0:0.1,0.1:0.2
-  --perturbations N       also run N perturbed copies of the drop in each
-                          engine (default 0): at the first failure time the
-                          body given by --perturb-body is moved by
-                          --perturbation-size in direction 2*pi*k/N
-  --perturb-body NAME     body to move (default: the first station)
-  --perturbation-size M   size of the move in metres (default 1e-9)
-  --tol-displacement F    pre-impact displacement difference, as a fraction
-                          of the clearance (default 1e-6)
-  --tol-contact-time S    first contact time difference in s (default 1e-6)
-  --tol-peak-force F      first impact peak force, relative (default 0.005)
-  --tol-window F          robust window metrics, relative (default 0.005;
-                          absolute floors: 1 N, 0.005 of contact fraction,
-                          0.5 rad/s of race spin, 0 impacts)
-  --contact-threshold N   normal force that counts as contact (default 1 N)
+printed with the value it bounds. It is 1, not 3, when the model is invalid or
+a run failed: then nothing was compared.
+Results outside the model's validity range (docs/metrics.md) are printed to
+stderr as warnings; with --strict they are errors (exit status 1).
 )";
+
+const char* const kExamples = R"(
+examples:
+  rotordrop compare models/cases/C_journal_lost_Kb1e7_Cb1000.xml
+  rotordrop compare models/cases/B_journal_lost_Kb1e7_Cb200.xml --perturbations=8 --out=results/B-compare)";
 
 struct Options {
   std::string model_path;
@@ -101,6 +80,7 @@ struct Options {
   double tol_peak_force = 0.005;
   double tol_window = 0.005;
   double contact_threshold_N = 1.0;
+  bool strict = false;
 };
 
 double parseNumber(const std::string& option, const std::string& text) {
@@ -114,58 +94,82 @@ double parseNumber(const std::string& option, const std::string& text) {
   }
 }
 
-Options parseOptions(const std::vector<std::string>& args) {
-  Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    auto positive = [&](const std::string& text) {
-      const double v = parseNumber(a, text);
-      if (!(v > 0)) throw UsageError(a + " must be positive, got '" + text + "'");
-      return v;
-    };
-    if (a == "--set") o.overrides.push_back(parseParameterOverride(next()));
-    else if (a == "--out") o.out_dir = next();
-    else if (a == "--json") o.json = true;
-    else if (a == "--accuracy") o.accuracy = positive(next());
-    else if (a == "--output-interval") o.output_interval_s = positive(next());
-    else if (a == "--direct-integrator") {
-      const std::string& k = next();
-      if (k == "rk4") o.direct_rk4 = true;
-      else if (k == "dormand-prince") o.direct_rk4 = false;
-      else throw UsageError("--direct-integrator expects rk4 or dormand-prince, got '" + k + "'");
-    } else if (a == "--windows") {
-      o.windows.clear();
-      std::stringstream list(next());
-      std::string item;
-      while (std::getline(list, item, ',')) {
-        const auto colon = item.find(':');
-        if (colon == std::string::npos) throw UsageError("--windows expects A:B[,C:D...], got '" + item + "'");
-        const double start = parseNumber(a, item.substr(0, colon)), end = parseNumber(a, item.substr(colon + 1));
-        if (!(end > start)) throw UsageError("--windows: window '" + item + "' must end after it starts");
-        o.windows.push_back({start, end});
-      }
-      if (o.windows.empty()) throw UsageError("--windows needs at least one window");
-    } else if (a == "--perturbations") {
-      const double n = parseNumber(a, next());
-      if (n < 0 || n != std::floor(n) || n > 1000) throw UsageError("--perturbations expects a count 0..1000");
-      o.perturbations = static_cast<int>(n);
-    } else if (a == "--perturb-body") o.perturb_body = next();
-    else if (a == "--perturbation-size") o.perturbation_size_m = positive(next());
-    else if (a == "--tol-displacement") o.tol_displacement = positive(next());
-    else if (a == "--tol-contact-time") o.tol_contact_time_s = positive(next());
-    else if (a == "--tol-peak-force") o.tol_peak_force = positive(next());
-    else if (a == "--tol-window") o.tol_window = positive(next());
-    else if (a == "--contact-threshold") o.contact_threshold_N = positive(next());
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-    else if (o.model_path.empty()) o.model_path = a;
-    else throw UsageError("more than one model given ('" + o.model_path + "', '" + a + "')");
+std::vector<std::pair<double, double>> parseWindows(const std::string& text) {
+  std::vector<std::pair<double, double>> windows;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    const auto colon = item.find(':');
+    if (colon == std::string::npos) throw UsageError("--windows expects A:B[,C:D...], got '" + item + "'");
+    const double start = parseNumber("--windows", item.substr(0, colon)),
+                 end = parseNumber("--windows", item.substr(colon + 1));
+    if (!(end > start)) throw UsageError("--windows: window '" + item + "' must end after it starts");
+    windows.push_back({start, end});
   }
-  if (o.model_path.empty()) throw UsageError("no MODEL.xml given");
-  return o;
+  if (windows.empty()) throw UsageError("--windows needs at least one window");
+  return windows;
+}
+
+int run(const Options& o);
+
+std::function<int()> setupCompare(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.description(kDescription);
+  app.footer(std::string(kExitCodeHelp) + kExamples);
+  app.add_option("MODEL.xml", o->model_path, "the model file (docs/model-format.md)")->required()->type_name("");
+  app.add_option_function<std::string>(
+         "--set", [o](const std::string& text) { o->overrides.push_back(parseOverrideArgument(text)); },
+         "override a model parameter (repeatable), as for 'run'")
+      ->type_name("PATH=VALUE")
+      ->trigger_on_parse();
+  app.add_option("--out", o->out_dir,
+                 "also write DIR/compare.json and both trajectories\n(DIR/simbody.csv, DIR/direct.csv)")
+      ->type_name("DIR");
+  app.add_flag("--json", o->json, "print the JSON report on stdout instead of the table");
+  app.add_option("--accuracy", o->accuracy,
+                 "accuracy of both adaptive integrators (default 1e-8;\n"
+                 "the comparison is of the formulations, so the\n"
+                 "integrators are run tight)")
+      ->check(positiveNumber())->type_name("A");
+  app.add_option("--output-interval", o->output_interval_s,
+                 "sampling of both runs (default 1e-5 s: a 0.1 ms\n"
+                 "grid cannot place a contact to 1 us or catch the\n"
+                 "peak of a 0.4 ms contact oscillation)")
+      ->check(positiveNumber())->type_name("S");
+  app.add_option_function<std::string>(
+         "--direct-integrator", [o](const std::string& kind) { o->direct_rk4 = kind == "rk4"; },
+         "dormand-prince (default) or rk4 (fixed step, the\nmodel's step, default 1e-5 s)")
+      ->check(CLI::IsMember({"rk4", "dormand-prince"}))->type_name("K");
+  app.add_option_function<std::string>(
+         "--windows", [o](const std::string& text) { o->windows = parseWindows(text); },
+         "windows in seconds after the drop (first failure\ntime), default 0:0.1,0.1:0.2")
+      ->type_name("A:B[,C:D...]");
+  app.add_option("--perturbations", o->perturbations,
+                 "also run N perturbed copies of the drop in each\n"
+                 "engine (default 0): at the first failure time the\n"
+                 "body given by --perturb-body is moved by\n"
+                 "--perturbation-size in direction 2*pi*k/N")
+      ->check(CLI::Range(0, 1000))->type_name("N");
+  app.add_option("--perturb-body", o->perturb_body, "body to move (default: the first station)")->type_name("NAME");
+  app.add_option("--perturbation-size", o->perturbation_size_m, "size of the move in metres (default 1e-9)")
+      ->check(positiveNumber())->type_name("M");
+  app.add_option("--tol-displacement", o->tol_displacement,
+                 "pre-impact displacement difference, as a fraction\nof the clearance (default 1e-6)")
+      ->check(positiveNumber())->type_name("F");
+  app.add_option("--tol-contact-time", o->tol_contact_time_s, "first contact time difference in s (default 1e-6)")
+      ->check(positiveNumber())->type_name("S");
+  app.add_option("--tol-peak-force", o->tol_peak_force, "first impact peak force, relative (default 0.005)")
+      ->check(positiveNumber())->type_name("F");
+  app.add_option("--tol-window", o->tol_window,
+                 "robust window metrics, relative (default 0.005;\n"
+                 "absolute floors: 1 N, 0.005 of contact fraction,\n"
+                 "0.5 rad/s of race spin, 0 impacts)")
+      ->check(positiveNumber())->type_name("F");
+  app.add_option("--contact-threshold", o->contact_threshold_N, "normal force that counts as contact (default 1 N)")
+      ->check(positiveNumber())->type_name("N");
+  app.add_flag("--strict", o->strict,
+               "fail (exit status 1) if a result of either engine is\noutside the model's validity range");
+  return [o] { return run(*o); };
 }
 
 // ---------------------------------------------------------------- metrics
@@ -183,6 +187,7 @@ struct MetricSpec {
 struct RunMetrics {
   Trajectory trajectory;
   std::vector<double> values;  // one per MetricSpec
+  std::vector<ValidityWarning> warnings;
 };
 
 double windowMeanRaceSpin(const Trajectory& t, int race, double start, double end) {
@@ -262,6 +267,7 @@ class Comparison {
           r.values.push_back(windowMeanRaceSpin(trajectory, model_.raceIndex(model_.ring_contacts[j].race),
                                                 windows_[w].start_s, windows_[w].end_s));
       }
+    r.warnings = drop.warnings;
     r.trajectory = std::move(trajectory);
     return r;
   }
@@ -340,8 +346,7 @@ std::string fmt(double v, const char* pattern = "%.6g") {
   return text;
 }
 
-int run(const std::vector<std::string>& args) {
-  const Options o = parseOptions(args);
+int run(const Options& o) {
   const ModelDescription model = readModelFile(o.model_path, o.overrides);
   if (!o.perturb_body.empty() && model.stationIndex(o.perturb_body) < 0 && model.raceIndex(o.perturb_body) < 0)
     throw UsageError("--perturb-body: the model has no station or race '" + o.perturb_body + "'");
@@ -444,6 +449,12 @@ int run(const std::vector<std::string>& args) {
     all_ok = all_ok && ok;
   }
 
+  // Invalid results make the comparison moot, so they rank above a disagreement.
+  const int validity =
+      std::max(reportValidityWarnings(simbody.warnings, o.strict, std::cerr, "simbody: "),
+               reportValidityWarnings(direct_run.warnings, o.strict, std::cerr, "direct: "));
+  const int exit_code = validity != kExitSuccess ? validity : all_ok ? kExitSuccess : kExitDisagree;
+
   const auto& ss = ts.statistics;
   const auto& ds = td.statistics;
   const double wall_ratio = ss.wall_time_s / ds.wall_time_s;
@@ -515,7 +526,7 @@ int run(const std::vector<std::string>& args) {
   }
   if (o.json) {
     writeJson(std::cout);
-    return all_ok ? 0 : 1;
+    return exit_code;
   }
 
   std::printf("%s\n  model %s; both sampled every %g s, adaptive accuracy %g\n\n", model.title.c_str(),
@@ -560,11 +571,11 @@ int run(const std::vector<std::string>& args) {
   }
   std::printf("\n%s\n", all_ok ? "PASS: every deterministic quantity agrees within its tolerance"
                                : "FAIL: a deterministic quantity differs beyond its tolerance");
-  return all_ok ? 0 : 1;
+  return exit_code;
 }
 
 const CommandRegistration registration(Command{
-    "compare", "run both formulations (Simbody, direct) on one model and compare them", kHelp, run});
+    "compare", "run both formulations (Simbody, direct) on one model and compare them", setupCompare});
 
 }  // namespace
 }  // namespace rotordrop::app

@@ -1,6 +1,7 @@
 // "rotordrop plot RESULTS_DIR": draws the paper's figure layout with gnuplot
 // from a results folder written by "rotordrop run MODEL --out DIR".
 #include <iostream>
+#include <memory>
 
 #include "Command.h"
 #include "rotordrop/analysis/GnuplotFigures.h"
@@ -8,8 +9,7 @@
 namespace rotordrop::app {
 namespace {
 
-const char* const kHelp =
-    "usage: rotordrop plot RESULTS_DIR\n"
+const char* const kDescription =
     "\n"
     "Draws the drop the way the paper shows it, from the results folder that\n"
     "'rotordrop run MODEL --out RESULTS_DIR' wrote (summary.json and\n"
@@ -26,33 +26,32 @@ const char* const kHelp =
     "                                     the script and rerun 'gnuplot drop_figure.gp'\n"
     "  gnuplot.log                        what gnuplot printed\n"
     "\n"
-    "Needs gnuplot (with the pngcairo and svg terminals) on PATH. Exit status 0 on\n"
-    "success, 1 if the folder is incomplete or gnuplot is missing or fails, 2 on\n"
-    "bad usage.\n";
+    "Needs gnuplot (with the pngcairo and svg terminals) on PATH. Exit status 1\n"
+    "if the folder is incomplete (e.g. a failed run's folder, which has no\n"
+    "summary.json) or gnuplot is missing or fails.\n";
 
-int runPlot(const std::vector<std::string>& args) {
-  std::vector<std::string> positional;
-  for (const auto& arg : args) {
-    if (!arg.empty() && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
-    positional.push_back(arg);
-  }
-  if (positional.empty()) throw UsageError("missing RESULTS_DIR");
-  if (positional.size() > 1)
-    throw UsageError("expected one RESULTS_DIR, got " + std::to_string(positional.size()) +
-                     " arguments");
-  try {
-    const FigureFiles files = drawDropFigures(positional[0]);
-    std::cout << "wrote " << files.png << " and " << files.svg << " (script " << files.script
-              << ")\n";
-    return 0;
-  } catch (const FigureError& error) {
-    std::cerr << "rotordrop plot: " << error.what() << '\n';
-    return 1;
-  }
+std::function<int()> setupPlot(CLI::App& app) {
+  auto results_dir = std::make_shared<std::string>();
+  app.description(kDescription);
+  app.footer(kExitCodeHelp);
+  // Not ->required(): "missing RESULTS_DIR" is the message users and tests know.
+  app.add_option("RESULTS_DIR", *results_dir, "a folder written by 'rotordrop run'")->type_name("");
+  return [results_dir]() -> int {
+    if (results_dir->empty()) throw UsageError("missing RESULTS_DIR");
+    try {
+      const FigureFiles files = drawDropFigures(*results_dir);
+      std::cout << "wrote " << files.png << " and " << files.svg << " (script " << files.script
+                << ")\n";
+      return kExitSuccess;
+    } catch (const FigureError& error) {
+      std::cerr << "rotordrop plot: " << error.what() << '\n';
+      return kExitFailure;
+    }
+  };
 }
 
 const CommandRegistration registration{
-    {"plot", "draw the paper's figures (PNG, SVG) from a results folder", kHelp, runPlot}};
+    {"plot", "draw the paper's figures (PNG, SVG) from a results folder", setupPlot}};
 
 }  // namespace
 }  // namespace rotordrop::app

@@ -1,11 +1,15 @@
 // rotordrop run: one model through one engine, results into a folder.
-#include <filesystem>
+#include "RunCommand.h"
+
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "Command.h"
+#include "FailureHints.h"
 #include "ProgressBar.h"
-#include "rotordrop/analysis/DropMetrics.h"
+#include "ResultsFolder.h"
 #include "rotordrop/analysis/GnuplotFigures.h"
 #include "rotordrop/analysis/RunSummary.h"
 #include "rotordrop/direct/DirectEngine.h"
@@ -13,10 +17,11 @@
 #include "rotordrop/simbody/SimbodyEngine.h"
 
 namespace rotordrop::app {
+namespace fs = std::filesystem;
+
 namespace {
 
-const char* const kRunHelp = R"(usage: rotordrop run MODEL.xml [options]
-
+const char* const kRunDescription = R"(
 Simulates the rotor drop described by MODEL.xml from rest to the model's end
 time and writes the results into a folder:
   trajectory.csv  time series, one row per output interval; the header names
@@ -28,144 +33,238 @@ time and writes the results into a folder:
                   per window, spins at the end, wall time and steps taken
   figures         with --plot: drop_figure.png, drop_figure.svg and the gnuplot
                   script drop_figure.gp with its data drop_figure.dat
-A short summary with a verdict per bearing is printed to stdout. Nothing is
-written if the model is invalid; files appear only once complete.
+A short summary with a verdict per bearing is printed to stdout.
 
-options:
-  --out DIR             results folder (default: results/<model file name>)
-  --engine NAME         simbody (default): the Simbody plugin;
-                        direct: the independent state-space formulation
-  --set PATH=VALUE      override a model value, e.g. --set aux1.stiffness=5e7,
-                        --set simulation.end_time=150ms (PATH is element name
-                        or 'simulation'/'gravity', a dot, an attribute; VALUE
-                        as in the XML, unit suffix allowed). Repeatable.
-  --integrator NAME     same as --set simulation.integrator=NAME:
-                          rk-merson        Simbody Runge-Kutta-Merson, adaptive
-                          rk3              Simbody Runge-Kutta 3, fixed step
-                          rk-merson-fixed  Simbody Runge-Kutta-Merson, fixed step
-                          cpodes           Simbody CPodes (BDF), adaptive
-                          rk4              direct engine classical RK4, fixed step
-                          dormand-prince   direct engine Dormand-Prince 5(4), adaptive
-                        An integrator of the other engine falls back to that
-                        engine's default (rk-merson / dormand-prince).
-  --accuracy X          relative accuracy of adaptive integrators
-                        (simulation.accuracy; lengths relative to the smallest
-                        clearance)
-  --step H              step of fixed-step integrators, s (simulation.step)
-  --end-time T          simulated time, s (simulation.end_time)
-  --output-interval DT  sampling interval of trajectory.csv, s
-                        (simulation.output_interval)
-  --plot                also draw the figures (needs gnuplot on PATH)
-  --quiet               print nothing but errors
-  --help                this text
+The folder is written as a unit: the run writes into a private folder beside
+it (OUT.tmp-<pid>-<random>) and moves that into place once complete, replacing
+an earlier result whole. Files of an earlier run (e.g. its figures) never stay
+beside new results; of two runs into one folder the last to finish wins. A
+folder holding other files but no results is never replaced. Nothing is
+written if the model is invalid. Every run has a run id (16 hex digits) that
+its summary.json and trajectory.csv carry.
+If the simulation breaks off (e.g. a non-finite state), the folder holds
+trajectory.partial.csv (the samples up to the failure) and FAILED.txt (the
+message) and no summary.json, and the exit status is 1.
+Results outside the model's validity range (docs/metrics.md) are printed to
+stderr as warnings; with --strict they are errors (exit status 1, the results
+are written all the same).
+)";
 
-exit status: 0 success, 1 invalid model or failed run, 2 bad command line.
+const char* const kRunExamples = R"(
 examples:
   rotordrop run models/cases/C_journal_lost_Kb1e7_Cb1000.xml --out results/C --plot
   rotordrop run models/paper_rig.xml --set aux1.stiffness=5e7 --set aux3.stiffness=5e7
-)";
+  rotordrop run models/paper_rig.xml --engine=direct --end-time=150ms)";
 
 struct RunOptions {
   std::string model_path;
   std::string out_dir;
   std::string engine = "simbody";
-  std::vector<ParameterOverride> overrides;
+  std::vector<ParameterOverride> overrides;  // in command-line order
   bool plot = false;
   bool quiet = false;
+  bool strict = false;
 };
 
-RunOptions parseRunOptions(const std::vector<std::string>& args) {
-  RunOptions options;
-  const std::vector<std::pair<std::string, std::string>> simulation_shorthands = {
-      {"--integrator", "integrator"}, {"--accuracy", "accuracy"}, {"--step", "step"},
-      {"--end-time", "end_time"}, {"--output-interval", "output_interval"}};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError("option " + arg + " needs a value");
-      return args[++i];
-    };
-    bool shorthand = false;
-    for (const auto& [flag, attribute] : simulation_shorthands)
-      if (arg == flag) {
-        options.overrides.push_back({"simulation." + attribute, value()});
-        shorthand = true;
-      }
-    if (shorthand) continue;
-    if (arg == "--out") {
-      options.out_dir = value();
-    } else if (arg == "--engine") {
-      options.engine = value();
-      if (options.engine != "simbody" && options.engine != "direct")
-        throw UsageError("--engine must be 'simbody' or 'direct', not '" + options.engine + "'");
-    } else if (arg == "--set") {
-      options.overrides.push_back(parseParameterOverride(value()));
-    } else if (arg == "--plot") {
-      options.plot = true;
-    } else if (arg == "--quiet") {
-      options.quiet = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw UsageError("unknown option '" + arg + "'");
-    } else if (options.model_path.empty()) {
-      options.model_path = arg;
-    } else {
-      throw UsageError("only one MODEL.xml is accepted (got '" + options.model_path +
-                       "' and '" + arg + "')");
-    }
-  }
-  if (options.model_path.empty()) throw UsageError("missing MODEL.xml");
-  if (options.out_dir.empty())
-    options.out_dir = "results/" + std::filesystem::path(options.model_path).stem().string();
-  return options;
+void writeFile(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  write(out);
+  out.flush();
+  if (!out) throw std::runtime_error("error while writing " + path.string());
 }
 
-// Writes through a temporary name and renames, so that a results folder never
-// holds a truncated file under its final name.
-template <class Writer>
-void writeAtomically(const std::filesystem::path& path, Writer&& write) {
-  const std::filesystem::path partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial);
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
-    write(out);
-    out.flush();
-    if (!out) throw std::runtime_error("error while writing " + partial.string());
-  }
-  std::filesystem::rename(partial, path);
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  if (from.empty()) return text;
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
 }
 
-int runCommand(const std::vector<std::string>& args) {
-  const RunOptions options = parseRunOptions(args);
+std::string timeText(double time_s) {
+  if (std::isnan(time_s)) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, "t = %.6g s", time_s);
+  return text;
+}
+
+int runCommand(const RunOptions& options) {
   const ModelDescription model = readModelFile(options.model_path, options.overrides);
-
-  const std::filesystem::path out_dir(options.out_dir);
-  std::filesystem::create_directories(out_dir);
+  RunSettings settings;
+  settings.model_path = options.model_path;
+  settings.out_dir = options.out_dir.empty()
+                         ? defaultResultsFolder(options.model_path, options.overrides)
+                         : fs::path(options.out_dir);
+  settings.plot = options.plot;
+  settings.quiet = options.quiet;
+  settings.strict = options.strict;
 
   ProgressBar progress(options.quiet ? "" : "simulating " + options.model_path);
-  const Trajectory trajectory = options.engine == "direct"
-                                    ? simulateDirect(model, progress.callback())
-                                    : simulateWithSimbody(model, progress.callback());
-  progress.finish();
-
-  const DropMetrics metrics = computeDropMetrics(model, trajectory);
-  writeAtomically(out_dir / "trajectory.csv",
-                  [&](std::ostream& out) { writeTrajectoryCsv(trajectory, out); });
-  writeAtomically(out_dir / "summary.json", [&](std::ostream& out) {
-    writeRunSummaryJson(out, model, trajectory, metrics);
-  });
-  if (!options.quiet) {
-    printRunSummary(std::cout, model, trajectory, metrics);
-    std::cout << "results: " << out_dir.string() << "/{trajectory.csv,summary.json}\n";
-  }
-  if (options.plot) {
-    const FigureFiles figures = drawDropFigures(out_dir.string());
-    if (!options.quiet) std::cout << "figures: " << figures.png << ", " << figures.svg << '\n';
-  }
-  return 0;
+  RunSteps steps;
+  steps.simulate = [&] {
+    // Erase the bar before any message, also when the engine throws.
+    struct EraseBar {
+      ProgressBar& bar;
+      ~EraseBar() { bar.finish(); }
+    } erase{progress};
+    return options.engine == "direct" ? simulateDirect(model, progress.callback())
+                                      : simulateWithSimbody(model, progress.callback());
+  };
+  steps.metrics = [&](const Trajectory& trajectory) { return computeDropMetrics(model, trajectory); };
+  steps.draw_figures = [](const std::string& dir) { drawDropFigures(dir); };
+  return executeRun(model, settings, steps, std::cout, std::cerr);
 }
 
-const CommandRegistration kRun({"run", "simulate a model and write trajectory, summary, figures",
-                                kRunHelp, runCommand});
+std::function<int()> setupRun(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  app.description(kRunDescription);
+  app.footer(std::string(kExitCodeHelp) + kRunExamples);
+  app.add_option("MODEL.xml", options->model_path, "the model file (docs/model-format.md)")
+      ->required()
+      ->type_name("");
+  app.add_option("--out", options->out_dir,
+                 "results folder (default: results/<model file stem>; with\n"
+                 "--set or the simulation options below\n"
+                 "results/<model file stem>-<8 hex digits>, a hash of the\n"
+                 "sorted overrides, so a variant keeps its own folder)")
+      ->type_name("DIR");
+  app.add_option("--engine", options->engine,
+                 "simbody (default): the Simbody plugin;\n"
+                 "direct: the independent state-space formulation")
+      ->check(CLI::IsMember({"simbody", "direct"}))
+      ->type_name("NAME");
+  app.add_option_function<std::string>(
+         "--set",
+         [options](const std::string& text) { options->overrides.push_back(parseOverrideArgument(text)); },
+         "override a model value, e.g. --set aux1.stiffness=5e7,\n"
+         "--set simulation.end_time=150ms (PATH is element name\n"
+         "or 'simulation'/'gravity', a dot, an attribute; VALUE\n"
+         "as in the XML, unit suffix allowed). Repeatable; applied\n"
+         "in command-line order, a later value wins.")
+      ->type_name("PATH=VALUE")
+      ->trigger_on_parse();
+  struct Shorthand {
+    const char* flag;
+    const char* attribute;
+    const char* type;
+    const char* help;
+  };
+  const Shorthand shorthands[] = {
+      {"--integrator", "integrator", "NAME",
+       "same as --set simulation.integrator=NAME:\n"
+       "  rk-merson        Simbody Runge-Kutta-Merson, adaptive\n"
+       "  rk3              Simbody Runge-Kutta 3, fixed step\n"
+       "  rk-merson-fixed  Simbody Runge-Kutta-Merson, fixed step\n"
+       "  cpodes           Simbody CPodes (BDF), adaptive\n"
+       "  rk4              direct engine classical RK4, fixed step\n"
+       "  dormand-prince   direct engine Dormand-Prince 5(4), adaptive\n"
+       "An integrator of the other engine falls back to that\n"
+       "engine's default (rk-merson / dormand-prince)."},
+      {"--accuracy", "accuracy", "X",
+       "relative accuracy of adaptive integrators\n"
+       "(simulation.accuracy; lengths relative to the smallest\n"
+       "clearance)"},
+      {"--step", "step", "H", "step of fixed-step integrators, s (simulation.step)"},
+      {"--end-time", "end_time", "T", "simulated time, s (simulation.end_time)"},
+      {"--output-interval", "output_interval", "DT",
+       "sampling interval of trajectory.csv, s\n(simulation.output_interval)"},
+  };
+  for (const auto& s : shorthands) {
+    const std::string path = std::string("simulation.") + s.attribute;
+    app.add_option_function<std::string>(
+           s.flag, [options, path](const std::string& value) { options->overrides.push_back({path, value}); },
+           s.help)
+        ->type_name(s.type)
+        ->trigger_on_parse();
+  }
+  app.add_flag("--plot", options->plot,
+               "also draw the figures (needs gnuplot on PATH) into the\n"
+               "folder before it is moved into place; if they cannot be\n"
+               "drawn the numeric results are installed and the exit\n"
+               "status is 4");
+  app.add_flag("--quiet", options->quiet, "print nothing but errors and validity warnings");
+  app.add_flag("--strict", options->strict,
+               "fail (exit status 1, after writing the results) if a\n"
+               "result is outside the model's validity range");
+  return [options] { return runCommand(*options); };
+}
+
+const CommandRegistration kRun({"run", "simulate a model and write trajectory, summary, figures", setupRun});
 
 }  // namespace
+
+int reportValidityWarnings(const std::vector<ValidityWarning>& warnings, bool strict, std::ostream& err,
+                           const std::string& context) {
+  for (const auto& w : warnings) {
+    err << (strict ? "error (--strict): " : "warning: ") << context << w.code;
+    const std::string when = timeText(w.time_s);
+    if (!w.element.empty() || !when.empty())
+      err << " (" << w.element << (!w.element.empty() && !when.empty() ? ", " : "") << when << ")";
+    err << ": " << w.message << '\n';
+  }
+  return strict && !warnings.empty() ? kExitFailure : kExitSuccess;
+}
+
+int executeRun(const ModelDescription& model, const RunSettings& settings, const RunSteps& steps,
+               std::ostream& out, std::ostream& err) {
+  // Before the simulation, which may take minutes, rather than after it.
+  checkReplaceable(settings.out_dir);
+  const std::string shown = settings.out_dir.string();
+  const std::string run_id = newRunId();
+
+  Trajectory trajectory;
+  try {
+    trajectory = steps.simulate();
+  } catch (const SimulationFailed& failure) {
+    StagingFolder staging(settings.out_dir);
+    Trajectory partial = failure.partial();
+    partial.statistics.run_id = run_id;
+    writeFile(staging.path() / "trajectory.partial.csv",
+              [&](std::ostream& o) { writeTrajectoryCsv(partial, o); });
+    writeFile(staging.path() / "FAILED.txt", [&](std::ostream& o) {
+      o << "rotordrop run failed" << (std::isnan(failure.time()) ? "" : " at " + timeText(failure.time()))
+        << "\nmodel: " << settings.model_path << "\nrun id: " << run_id << "\n\n"
+        << failure.what() << '\n' << failureHint(failure)
+        << "\ntrajectory.partial.csv holds the " << partial.samples.size()
+        << " samples up to the failure; there is no summary.json.\n";
+    });
+    staging.install();
+    err << "rotordrop run: error: " << failure.what() << '\n'
+        << failureHint(failure) << "partial results: " << shown
+        << "/{trajectory.partial.csv,FAILED.txt}\n";
+    return kExitFailure;
+  }
+  trajectory.statistics.run_id = run_id;
+  const DropMetrics metrics = steps.metrics(trajectory);
+
+  StagingFolder staging(settings.out_dir);
+  writeFile(staging.path() / "trajectory.csv", [&](std::ostream& o) { writeTrajectoryCsv(trajectory, o); });
+  writeFile(staging.path() / "summary.json",
+            [&](std::ostream& o) { writeRunSummaryJson(o, model, trajectory, metrics); });
+  std::string figure_error;
+  if (settings.plot) {
+    try {
+      steps.draw_figures(staging.path().string());
+    } catch (const std::exception& error) {
+      // The private folder's name would mislead once the folder is moved.
+      figure_error = replaceAll(error.what(), staging.path().string(), shown);
+    }
+  }
+  staging.install();
+
+  if (!settings.quiet) {
+    printRunSummary(out, model, trajectory, metrics);
+    out << "results: " << shown << "/{trajectory.csv,summary.json}\n";
+    if (settings.plot && figure_error.empty())
+      out << "figures: " << shown << "/drop_figure.png, " << shown << "/drop_figure.svg\n";
+  }
+  int code = reportValidityWarnings(metrics.warnings, settings.strict, err);
+  if (!figure_error.empty()) {
+    err << "rotordrop run: figures not drawn: " << figure_error << "\nthe numeric results are in " << shown
+        << "; draw the figures later with 'rotordrop plot " << shown << "'\n";
+    if (code == kExitSuccess) code = kExitFiguresFailed;
+  }
+  return code;
+}
+
 }  // namespace rotordrop::app

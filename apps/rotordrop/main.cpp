@@ -1,59 +1,107 @@
 #include <exception>
 #include <iostream>
+#include <memory>
 
 #include "Command.h"
+#include "FailureHints.h"
 #include "rotordrop/model/ModelReader.h"
 
-namespace rotordrop::app {
-std::vector<Command>& registeredCommands() {
-  static std::vector<Command> commands;
-  return commands;
-}
-}  // namespace rotordrop::app
-
 namespace {
-void printOverview() {
-  std::cout << "rotordrop - transient drop of a magnetic-bearing rotor onto its\n"
-               "auxiliary bearings (Simbody plugin and an independent formulation)\n\n"
-               "usage: rotordrop COMMAND [ARGS...]\n"
-               "       rotordrop COMMAND --help   full help of one command\n\ncommands:\n";
-  for (const auto& command : rotordrop::app::registeredCommands())
-    std::cout << "  " << command.name << std::string(10 - std::min<size_t>(9, command.name.size()), ' ')
-              << command.summary << '\n';
-  std::cout << "\nAll quantities are SI (m, s, kg, N, rad) unless a unit is stated.\n";
+
+using namespace rotordrop::app;
+
+const char* const kOverview =
+    "rotordrop - transient drop of a magnetic-bearing rotor onto its\n"
+    "auxiliary bearings (Simbody plugin and an independent formulation)\n\n"
+    "  rotordrop COMMAND --help   full help of one command\n"
+    "All quantities are SI (m, s, kg, N, rad) unless a unit is stated.";
+
+void configure(CLI::App& app) {
+  app.set_version_flag("--version", versionLine(), "print the version and git revision and exit");
+  app.set_help_flag("-h,--help", "print this help and exit");
 }
+
+void reportUsageError(const CLI::App* command, const std::string& message) {
+  const std::string name = command ? "rotordrop " + command->get_name() : "rotordrop";
+  std::cerr << name << ": " << message << "\n(see '" << name << " --help')\n";
+}
+
+const CLI::App* parsedCommand(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->parsed()) return sub;
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace rotordrop::app;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    printOverview();
-    return args.empty() ? 2 : 0;
-  }
+  CLI::App app(kOverview, "rotordrop");
+  auto formatter = std::make_shared<HelpFormatter>();
+  formatter->column_width(26);
+  app.formatter(formatter);
+  configure(app);
+  app.footer(kExitCodeHelp);
+  app.require_subcommand(1);
+
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   for (const auto& command : registeredCommands()) {
-    if (command.name != args[0]) continue;
-    const std::vector<std::string> rest(args.begin() + 1, args.end());
-    for (const auto& arg : rest)
-      if (arg == "--help" || arg == "-h") {
-        std::cout << command.help;
-        return 0;
-      }
+    CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    configure(*sub);
+    commands.emplace_back(sub, command.setup(*sub));
+    formatter->setIntroduction(sub, sub->get_description());
+    sub->description(command.summary);
+  }
+
+  if (argc < 2) {
+    std::cerr << app.help();
+    return kExitUsage;
+  }
+  if (std::string(argv[1]) == "help") {  // as earlier versions accepted
+    std::cout << app.help();
+    return kExitSuccess;
+  }
+  const auto known = [&](const std::string& name) {
+    for (const auto& command : commands)
+      if (command.first->check_name(name)) return true;
+    return false;
+  };
+  if (argv[1][0] != '-' && !known(argv[1])) {
+    // CLI11 would only say that a command is required.
+    reportUsageError(nullptr, std::string("unknown command '") + argv[1] + "'");
+    return kExitUsage;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    reportUsageError(parsedCommand(app), e.what());
+    return kExitUsage;
+  } catch (const UsageError& e) {  // thrown by option callbacks while parsing
+    reportUsageError(parsedCommand(app), e.what());
+    return kExitUsage;
+  }
+
+  for (const auto& [sub, run] : commands) {
+    if (!sub->parsed()) continue;
+    const std::string name = "rotordrop " + sub->get_name();
     try {
-      return command.run(rest);
+      return run();
     } catch (const UsageError& error) {
-      std::cerr << "rotordrop " << command.name << ": " << error.what()
-                << "\n(see 'rotordrop " << command.name << " --help')\n";
-      return 2;
+      reportUsageError(sub, error.what());
+      return kExitUsage;
     } catch (const rotordrop::ModelError& error) {
       std::cerr << error.what() << '\n';
-      return 1;
+      return kExitFailure;
     } catch (const std::exception& error) {
-      std::cerr << "rotordrop " << command.name << ": error: " << error.what() << '\n';
-      return 1;
+      // The original message first: it is what a search or a bug report needs.
+      std::cerr << name << ": error: " << failureMessage(error) << '\n' << failureHint(error);
+      return kExitFailure;
     }
   }
-  std::cerr << "rotordrop: unknown command '" << args[0] << "'\n";
-  printOverview();
-  return 2;
+  return kExitUsage;  // unreachable: require_subcommand(1)
 }

@@ -1,6 +1,7 @@
-// `rotordrop compare` end to end: it passes on a paper case, and its exit
-// code turns non-zero when a deterministic quantity exceeds the printed
-// tolerance (forced here by an absurdly tight contact-time tolerance).
+// `rotordrop compare` end to end: it passes on a paper case; its exit code is
+// 3 when a deterministic quantity exceeds the printed tolerance (forced here
+// by an absurdly tight contact-time tolerance), and 1 - not 3 - when nothing
+// could be compared because the model is invalid or a run failed.
 
 #include <array>
 #include <cstdio>
@@ -47,12 +48,12 @@ TEST(CompareCommand, PassesOnAPaperCaseAndWritesTheReport) {
   EXPECT_TRUE(std::filesystem::exists(out + "/direct.csv"));
 }
 
-TEST(CompareCommand, ExitsNonZeroWhenADeterministicQuantityDiffers) {
+TEST(CompareCommand, ExitsThreeWhenADeterministicQuantityDiffers) {
   ASSERT_TRUE(std::filesystem::exists(ROTORDROP_APP)) << "build rotordrop_app first: " << ROTORDROP_APP;
   // The engines agree on the first contact time to ~1e-12 s; 1e-16 s cannot hold.
   const CommandResult r =
       runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + kShort + " --tol-contact-time 1e-16 --json");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("\"passed\": false"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"verdict\": \"DIFFERS\""), std::string::npos) << r.output;
 }
@@ -62,6 +63,23 @@ TEST(CompareCommand, RejectsBadUsage) {
   EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare").exit_code, 2);
   EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --windows 0.2:0.1").exit_code, 2);
   EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --bogus").exit_code, 2);
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --set aux1.stiffness").exit_code, 2);
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --accuracy=0").exit_code, 2);
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --perturbations 2.5").exit_code, 2);
+}
+
+TEST(CompareCommand, ExitsOneNotThreeWhenTheModelIsInvalid) {
+  const CommandResult r = runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --set aux1.stiffness=-5");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(runCommand(std::string(ROTORDROP_APP) + " compare /nonexistent/model.xml").exit_code, 1);
+}
+
+TEST(CompareCommand, ExitsOneNotThreeWhenARunFails) {
+  // A 1e-13 s output grid over 0.3 s cannot be held in memory: the first
+  // engine fails before anything is compared.
+  const CommandResult r = runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + " --output-interval 1e-13");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.output.find("PASS"), std::string::npos) << r.output;
 }
 
 }  // namespace
