@@ -35,6 +35,9 @@ find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
+# The rotordrop command's option parsing; rotordrop/Version.h (version, git revision).
+find_package(CLI11 CONFIG REQUIRED)
+include(cmake/RotordropVersion.cmake)
 add_subdirectory(plugin)
 add_subdirectory(apps)
 
@@ -43,6 +46,7 @@ option(ROTORDROP_BUILD_BENCHMARKS "Build the benchmark apps (needs libbenchmark-
 if(ROTORDROP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  target_link_libraries(test_app PRIVATE rotordrop_app_testing)  # see apps/CMakeLists.txt
 endif()
 if(ROTORDROP_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

@@ -4,7 +4,8 @@
 # packages a script needs (scripts/run_fuzz.sh: clang and libFuzzer).
 set -euo pipefail
 packages=(build-essential cmake libsimbody-dev libeigen3-dev libtinyxml2-dev
-          libgtest-dev libbenchmark-dev gnuplot-nox libxml2-utils nlohmann-json3-dev "$@")
+          libgtest-dev libbenchmark-dev gnuplot-nox libxml2-utils nlohmann-json3-dev
+          libcli11-dev "$@")
 missing=()
 for package in "${packages[@]}"; do
   # Any gnuplot on PATH (e.g. the package with X) does for gnuplot-nox.
