@@ -146,7 +146,8 @@ TEST_F(FileLimits, OversizedModelOrInclude) {
 
 TEST_F(FileLimits, AFileAtTheLimitIsRead) {
   // Padding with a comment keeps the model valid: the limit is inclusive.
-  const std::string head = "<rotordrop format=\"1\">\n<!--";
+  const std::string head =
+      "<rotordrop format=\"1\">\n<station name=\"A\" mass=\"1\" polar_inertia=\"1\" shaft_radius=\"0.05\"/>\n<!--";
   const std::string tail = "-->\n</rotordrop>\n";
   std::string text = head + std::string(kMaxModelFileBytes - head.size() - tail.size(), ' ') + tail;
   ASSERT_EQ(text.size(), kMaxModelFileBytes);

@@ -692,3 +692,19 @@ TEST_F(IncludeTest, StringModelsIncludeRelativeToTheWorkingDirectory) {
 
 }  // namespace
 }  // namespace rotordrop
+
+namespace rotordrop {
+namespace {
+// An empty model used to run and report "loss nan %".
+TEST(ModelErrors, AModelNeedsAStation) {
+  try {
+    readModelString("<rotordrop format=\"1\" title=\"empty\">\n  <simulation end_time=\"0.01\"/>\n</rotordrop>\n",
+                    "empty.xml");
+    FAIL() << "an empty model was accepted";
+  } catch (const ModelError& error) {
+    EXPECT_EQ(error.file(), "empty.xml");
+    EXPECT_NE(error.message().find("no <station>"), std::string::npos) << error.what();
+  }
+}
+}  // namespace
+}  // namespace rotordrop

@@ -110,21 +110,13 @@ TEST(Ranges, AccuracyMustBeBelowOne) {
   expectAccepted({"<simulation accuracy=\"0.01\"/>"});
 }
 
-TEST(Ranges, FixedStepMustNotExceedTheOutputInterval) {
-  // Each step ends at the next output time, so a longer step would silently
-  // be the output interval.
-  expectError({"<simulation integrator=\"rk3\" output_interval=\"1e-5\"", "step=\"2e-5\"/>"}, 6,
-              "<simulation> attribute 'step' is 2e-5 s, longer than output_interval 1e-5 s; "
-              "expected step <= output_interval for the fixed-step integrator rk3");
-  for (const char* integrator : {"rk-merson-fixed", "rk4"})
-    EXPECT_TRUE(readFailure(inlineModel({std::string("<simulation integrator=\"") + integrator +
-                                         "\" output_interval=\"0.1 ms\" step=\"0.2 ms\"/>"}))
-                    .thrown)
-        << integrator;
-  // One step per sample works; adaptive integrators ignore the step.
-  expectAccepted({"<simulation integrator=\"rk3\" output_interval=\"1e-5\" step=\"1e-5\"/>"});
+TEST(Ranges, FixedStepMayExceedTheOutputInterval) {
+  // The engines step freely and interpolate the samples, so a fixed step
+  // longer than the output interval is the step the run takes.
+  for (const char* integrator : {"rk3", "rk-merson-fixed", "rk4"})
+    expectAccepted({std::string("<simulation integrator=\"") + integrator +
+                    "\" output_interval=\"1e-5\" step=\"2e-5\"/>"});
   expectAccepted({"<simulation integrator=\"rk-merson\" output_interval=\"1e-5\" step=\"1e-3\"/>"});
-  expectAccepted({"<simulation integrator=\"dormand-prince\" output_interval=\"1e-5\" step=\"1e-3\"/>"});
 }
 
 TEST(Ranges, ContactExponentAndFrictionHaveUpperBounds) {

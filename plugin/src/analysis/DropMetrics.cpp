@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rotordrop/analysis/ValidityGuards.h"
 #include "rotordrop/trajectory/StepHistoryRecorder.h"
 
 namespace rotordrop {
@@ -370,7 +371,9 @@ DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& 
                                   : StepHistoryRecorder::fromSamples(trajectory);
   DropMetrics metrics;
   metrics.settings = settings;
+  // A failure at or after the end never acts: no drop (and a warning).
   metrics.drop_time_s = firstFailureTime(model);
+  if (metrics.drop_time_s >= trajectory.samples.back().time_s) metrics.drop_time_s = kNaN;
   metrics.windows =
       windows.empty() ? defaultTimeWindows(model, trajectory.samples.back().time_s) : windows;
   for (std::size_t c = 0; c < model.ring_contacts.size(); ++c)
@@ -388,6 +391,7 @@ DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& 
   rotor.speed_loss_rad_s = rotor.spin_at_drop_rad_s - rotor.final_spin_rad_s;
   rotor.speed_loss_fraction =
       rotor.spin_at_drop_rad_s != 0 ? rotor.speed_loss_rad_s / rotor.spin_at_drop_rad_s : kNaN;
+  metrics.warnings = checkValidity(model, trajectory, metrics);
   return metrics;
 }
 

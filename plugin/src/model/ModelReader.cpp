@@ -603,6 +603,11 @@ class Converter {
       if (element.schema->name == "race_support")
         model.race_supports.push_back(readRaceSupport(ElementValues(element), model));
     checkOutputSize(model, source_file);
+    // Without a rotor there is nothing to drop: such a file runs and reports
+    // nothing but NaN.
+    if (model.stations.empty())
+      throw ModelError(source_file, 0,
+                       "the model has no <station>; expected at least one rotor station");
     return model;
   }
 
@@ -834,22 +839,10 @@ class Converter {
     simulation.integrator = fromKeyword(integrator, kIntegratorKinds);
     simulation.accuracy = values.number("accuracy");
     simulation.fixed_step_s = values.number("step");
-    // Both engines end a step at every output time, so a fixed step longer
-    // than the output interval is silently cut to the interval: the run
-    // would not use the step the model states. Equal is one step per sample.
-    if (isFixedStep(simulation.integrator) && simulation.fixed_step_s > simulation.output_interval_s)
-      throw values.error("step", "attribute 'step' is " + values.quantity("step").as_written +
-                                     ", longer than output_interval " +
-                                     values.quantity("output_interval").as_written +
-                                     "; expected step <= output_interval for the fixed-step "
-                                     "integrator " + integrator);
+    // A fixed step may be longer than the output interval: the engines
+    // interpolate the samples within the steps.
     simulation.source_line = values.line();
     return simulation;
-  }
-
-  static bool isFixedStep(IntegratorKind kind) {
-    return kind == IntegratorKind::RungeKutta3Fixed || kind == IntegratorKind::RungeKuttaMersonFixed ||
-           kind == IntegratorKind::RungeKutta4Fixed;
   }
 
   /// Refuses a run whose output would not fit in memory, before any engine

@@ -268,8 +268,8 @@ std::vector<ElementSchema> buildSchema() {
                         "relative accuracy of the adaptive integrators"),
                kRelativeAccuracy, "an accuracy"),
         ranged(optional("step", K::Time, "1e-5",
-                        "step of the fixed-step integrators, <= output_interval for rk3, "
-                        "rk-merson-fixed and rk4"),
+                        "step of the fixed-step integrators (rk3, rk-merson-fixed, rk4); "
+                        "output samples are interpolated within the steps"),
                kPositive, "a step")},
        "integration settings"});
 

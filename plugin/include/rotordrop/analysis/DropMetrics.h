@@ -30,10 +30,29 @@ struct TimeWindow {
 std::vector<TimeWindow> defaultTimeWindows(const ModelDescription& model,
                                            double end_time_s);
 
+/// Limits of the validity guards (ValidityGuards.h, docs/metrics.md).
+struct ValidityLimits {
+  /// Penetration beyond this fraction of the clearance: the compliant
+  /// contact law is used far outside the small-deformation range it models.
+  double max_penetration_fraction = 0.1;
+  /// A race further from the housing centre than this fraction of its
+  /// contact's clearance: no real housing lets a race go that far on a
+  /// linear support.
+  double max_race_displacement_fraction = 1.0;
+  /// A station further from the housing centre than this many clearances of
+  /// its contact: the clearance plus the largest race displacement allowed.
+  double max_station_radius_fraction = 2.0;
+  /// Kinetic-energy residual over the energy exchanged. The trapezoid
+  /// quadrature of the power on the steps leaves up to 0.65 % on the paper
+  /// cases at accuracy 1e-6 (docs/metrics.md); 2 % leaves a margin of three.
+  double max_energy_residual_fraction = 0.02;
+};
+
 /// Settings of the metrics; the contact threshold lives in the whirl thresholds
 /// so that impact counting and classification agree on what "in contact" is.
 struct MetricsSettings {
   WhirlThresholds whirl;
+  ValidityLimits validity;
   /// Race spin-up time: from first contact until the race first reaches this
   /// fraction of its peak spin.
   double spin_up_fraction = 0.9;
@@ -137,7 +156,7 @@ struct ValidityWarning {
 /// Everything computeDropMetrics measured.
 struct DropMetrics {
   std::vector<TimeWindow> windows;
-  double drop_time_s = 0;  // first failure time, NaN if nothing fails
+  double drop_time_s = 0;  // first failure time, NaN if nothing fails before the end
   std::vector<ContactMetrics> contacts;  // model order
   std::vector<StationMetrics> stations;  // model order
   RotorSpeedMetrics rotor;
