@@ -144,6 +144,19 @@ INSTANTIATE_TEST_SUITE_P(BothEngines, OutputGrid,
                            return name;
                          });
 
+TEST(OutputGridSimbody, AFixedStepLongerThanTheOutputIntervalRuns) {
+  // Landing on every output time made Simbody's fixed-step integrators fail
+  // with "State Cache entry was out of date" when step >= output interval.
+  const ModelDescription model = readModelFile(
+      std::string(ROTORDROP_MODELS_DIR) + "/cases/C_journal_lost_Kb1e7_Cb1000.xml",
+      {{"simulation.integrator", "rk3"}, {"simulation.step", "2e-5"},
+       {"simulation.output_interval", "1e-5"}, {"simulation.end_time", "0.01"}});
+  const Trajectory trajectory = simulateWithSimbody(model);
+  ASSERT_EQ(trajectory.samples.size(), 1001u);
+  EXPECT_NEAR(trajectory.samples[501].time_s, 5.01e-3, 1e-15);
+  EXPECT_EQ(trajectory.statistics.steps_taken, 500);  // 10 ms in steps of 20 us
+}
+
 // A single shaft in a fixed ring under gravity only: it falls freely from
 // the centre and first touches at t = sqrt(2 c / g), whatever the sampling.
 ModelDescription freeFall(double kc_N_m, double output_interval_s) {
