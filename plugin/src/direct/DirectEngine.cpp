@@ -11,6 +11,7 @@
 #include "rotordrop/direct/DormandPrince54.h"
 #include "rotordrop/direct/RungeKutta4.h"
 #include "rotordrop/model/StepSizeBound.h"
+#include "rotordrop/trajectory/OutputGrid.h"
 #include "rotordrop/trajectory/StepHistoryRecorder.h"
 
 namespace rotordrop {
@@ -156,10 +157,8 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
   while (next_event < events.size() && events[next_event].time_s <= 0)
     applyEvent(events[next_event++], formulation, y);
 
-  const long long output_count = static_cast<long long>(std::floor(end / dt_out + 1e-9)) + 1;
-  trajectory.samples.reserve(static_cast<std::size_t>(output_count + 1));
-  auto outputTime = [&](long long k) { return std::min(end, static_cast<double>(k) * dt_out); };
-  const long long progress_every = std::max<long long>(1, output_count / 100);
+  OutputGrid grid(end, dt_out);
+  trajectory.samples.reserve(static_cast<std::size_t>(grid.count() + 1));
 
   StepHistoryRecorder recorder(trajectory.station_names.size(), trajectory.race_names.size(),
                                trajectory.contact_names.size());
@@ -172,34 +171,24 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
     trajectory.samples.push_back(formulation.sample(time_s, state));
     if (observer) observer(time_s, state, formulation);
   };
-  emit(0.0, y);
-  long long next_output = 1;
+  grid.takeUpTo(0.0, [&](long long, double, bool) { emit(0.0, y); });
   restartRecorder();
 
-  // An output time within rounding of a step end is that step end, so the
-  // sample at an event time is the state just before the event.
-  auto sameTime = [](double a, double b) {
-    return std::abs(a - b) <= 1e-13 * std::max(1.0, std::abs(b));
-  };
-  auto on_step = [&](double t_start, double t_end, const Eigen::VectorXd& y_end) {
-    while (next_output < output_count && (outputTime(next_output) <= t_end ||
-                                          sameTime(outputTime(next_output), t_end))) {
-      const double t_output = outputTime(next_output);
-      if (sameTime(t_output, t_end) || t_output >= t_end) {
+  auto on_step = [&](double /*t_start*/, double t_end, const Eigen::VectorXd& y_end) {
+    grid.takeUpTo(t_end, [&](long long k, double t_output, bool at_step_end) {
+      if (at_step_end) {
         emit(t_end, y_end);
       } else {
         integrator.interpolate(t_output, scratch);
         emit(t_output, scratch);
       }
-      if (progress && next_output % progress_every == 0) progress(t_output, end);
-      ++next_output;
-    }
+      if (progress && grid.reportsProgress(k)) progress(t_output, end);
+    });
     recorder.step(formulation.sample(t_end, y_end), formulation.kineticEnergy(y_end),
                   formulation.kineticEnergyRate(y_end, integrator.endDerivative()), [&](double at) {
                     integrator.interpolate(at, scratch);
                     return formulation.sample(at, scratch);
                   });
-    (void)t_start;
   };
 
   try {

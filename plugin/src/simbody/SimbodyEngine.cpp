@@ -7,6 +7,7 @@
 
 #include "rotordrop/model/StepSizeBound.h"
 #include "rotordrop/simbody/SimbodyRotorModel.h"
+#include "rotordrop/trajectory/OutputGrid.h"
 #include "rotordrop/trajectory/StepHistoryRecorder.h"
 
 namespace rotordrop {
@@ -141,10 +142,8 @@ Trajectory simulateWithSimbody(const ModelDescription& model, const ProgressCall
   auto& statistics = trajectory.statistics;
   statistics.engine = "simbody";
   statistics.integrator = configured.description;
-  const long long output_count = static_cast<long long>(std::floor(end / dt_out + 1e-9)) + 1;
-  trajectory.samples.reserve(static_cast<std::size_t>(output_count + 1));
-  auto outputTime = [&](long long k) { return std::min(end, static_cast<double>(k) * dt_out); };
-  const long long progress_every = std::max<long long>(1, output_count / 100);
+  OutputGrid grid(end, dt_out);
+  trajectory.samples.reserve(static_cast<std::size_t>(grid.count() + 1));
 
   StepHistoryRecorder recorder(trajectory.station_names.size(), trajectory.race_names.size(),
                                trajectory.contact_names.size());
@@ -165,12 +164,10 @@ Trajectory simulateWithSimbody(const ModelDescription& model, const ProgressCall
   State scratch;
   auto interpolant = [&](double t) {
     const double h = current.time_s - previous.time_s;
-    const double s = h > 0 ? (t - previous.time_s) / h : 1.0;
-    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    const CubicHermiteWeights w = cubicHermiteWeights(h > 0 ? (t - previous.time_s) / h : 1.0);
     scratch.setTime(t);
-    scratch.updY() = h00 * previous.y + (h10 * h) * previous.ydot + h01 * current.y +
-                     (h11 * h) * current.ydot;
+    scratch.updY() = w.h00 * previous.y + (w.h10 * h) * previous.ydot + w.h01 * current.y +
+                     (w.h11 * h) * current.ydot;
     system.realize(scratch, Stage::Velocity);
     return rotor.sample(scratch);
   };
@@ -180,23 +177,11 @@ Trajectory simulateWithSimbody(const ModelDescription& model, const ProgressCall
     const PowerState power = powerOf(system, rotor.matter(), state);
     recorder.restart(rotor.sample(state), power.kinetic_J, power.power_W);
   };
-  long long next_output = 0;
-  // An output time within rounding of a step end is that step end, so the
-  // sample at an event time is the state just before the event.
-  auto sameTime = [](double a, double b) {
-    return std::abs(a - b) <= 1e-13 * std::max(1.0, std::abs(b));
-  };
   auto emitOutputsUpTo = [&](const State& step_end) {
-    const double t_end = step_end.getTime();
-    while (next_output < output_count &&
-           (outputTime(next_output) <= t_end || sameTime(outputTime(next_output), t_end))) {
-      const double t_output = outputTime(next_output);
-      trajectory.samples.push_back(sameTime(t_output, t_end) || t_output >= t_end
-                                       ? rotor.sample(step_end)
-                                       : interpolant(t_output));
-      if (progress && next_output % progress_every == 0) progress(t_output, end);
-      ++next_output;
-    }
+    grid.takeUpTo(step_end.getTime(), [&](long long k, double t_output, bool at_step_end) {
+      trajectory.samples.push_back(at_step_end ? rotor.sample(step_end) : interpolant(t_output));
+      if (progress && grid.reportsProgress(k)) progress(t_output, end);
+    });
   };
   auto recordStep = [&](const State& step_end) {
     if (!(step_end.getTime() > current.time_s)) return;

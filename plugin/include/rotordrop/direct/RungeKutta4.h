@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "rotordrop/direct/IntegrationFailure.h"
+#include "rotordrop/trajectory/OutputGrid.h"
 
 namespace rotordrop::direct {
 
@@ -97,11 +98,9 @@ class RungeKutta4 {
   /// Cubic Hermite interpolant of the last step at t in [t_start, t_end]
   /// (third order, exact at both ends). Valid only inside the step observer.
   void interpolate(double t, Eigen::VectorXd& out) const {
-    const double s = (t - step_t0_) / step_h_;
-    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-    out = h00 * y_start_ + (h10 * step_h_) * f_start_ + h01 * (*step_y_end_) +
-          (h11 * step_h_) * k1_;
+    const CubicHermiteWeights w = cubicHermiteWeights((t - step_t0_) / step_h_);
+    out = w.h00 * y_start_ + (w.h10 * step_h_) * f_start_ + w.h01 * (*step_y_end_) +
+          (w.h11 * step_h_) * k1_;
   }
 
   /// f at the end of the last step (the next step's first stage).
