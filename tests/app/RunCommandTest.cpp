@@ -5,8 +5,11 @@
 #include <future>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "AppTestSupport.h"
 #include "rotordrop/Version.h"
+#include "rotordrop/model/ModelReader.h"
 
 namespace {
 
@@ -15,11 +18,36 @@ using namespace rotordrop::app_test;
 // The drop and its first impacts at a coarse grid: well under a second.
 const std::string kShortRun = " --end-time 0.12 --output-interval 1e-3";
 
-int rowCount(const fs::path& csv_path) {
+// trajectory.csv as a user's script meets it: the comment line naming the
+// run, the header row, then the samples.
+struct TrajectoryFile {
+  std::string comment;  // "# rotordrop trajectory run_id=... version=..."
+  std::string header;
+  int rows = 0;
+};
+
+TrajectoryFile readTrajectoryFile(const fs::path& csv_path) {
   std::ifstream csv(csv_path);
-  int rows = -1;  // the header
-  for (std::string line; std::getline(csv, line);) ++rows;
-  return rows;
+  TrajectoryFile file;
+  std::getline(csv, file.comment);
+  std::getline(csv, file.header);
+  for (std::string line; std::getline(csv, line);) ++file.rows;
+  return file;
+}
+
+nlohmann::json readSummary(const fs::path& folder) {
+  return nlohmann::json::parse(readText(folder / "summary.json"));
+}
+
+// The comment line names the run summary.json describes (a run id is 16 hex
+// digits, which the comment writes as they are).
+void expectOneRun(const fs::path& folder) {
+  const TrajectoryFile csv = readTrajectoryFile(folder / "trajectory.csv");
+  const nlohmann::json summary = readSummary(folder);
+  ASSERT_TRUE(summary["run_id"].is_string()) << summary["run_id"];
+  const std::string run_id = summary["run_id"];
+  EXPECT_TRUE(std::regex_match(run_id, std::regex("[0-9a-f]{16}"))) << run_id;
+  EXPECT_EQ(csv.comment, "# rotordrop trajectory run_id=" + run_id + " version=" + rotordrop::versionString());
 }
 
 TEST(RunCommand, HelpExplainsEveryOption) {
@@ -116,13 +144,13 @@ TEST(RunCommand, ShortRunWritesTrajectoryWithUnitsAndSummary) {
     const Outcome run =
         runApp("run " + kCaseC + " --engine " + engine + kShortRun + " --out " + out.string());
     ASSERT_EQ(run.exit_code, 0) << run.output;
-    std::ifstream csv(out / "trajectory.csv");
-    std::string header;
-    std::getline(csv, header);
+    const TrajectoryFile csv = readTrajectoryFile(out / "trajectory.csv");
+    EXPECT_EQ(csv.header.rfind("t [s],", 0), 0u) << "the header follows the comment line: " << csv.header;
     for (const char* column : {"t [s]", "M1.x [m]", "M2.spin [rad/s]", "race1.y [m]",
                                "contact1.normal_force [N]", "jb_bore.slip_velocity [m/s]"})
-      EXPECT_NE(header.find(column), std::string::npos) << column;
-    EXPECT_EQ(rowCount(out / "trajectory.csv"), 121);  // 0 .. 0.12 s every 1 ms
+      EXPECT_NE(csv.header.find(column), std::string::npos) << column;
+    EXPECT_EQ(csv.rows, 121);  // 0 .. 0.12 s every 1 ms
+    expectOneRun(out);
     EXPECT_NE(readText(out / "summary.json").find(std::string("\"engine\": \"") + engine + "\""),
               std::string::npos);
     EXPECT_EQ(listing(out), "summary.json trajectory.csv ");
@@ -134,7 +162,8 @@ TEST(RunCommand, OptionValuesMayFollowAnEqualsSign) {
   const Outcome run = runApp("run " + kCaseC + " --engine=direct --end-time=0.12 --output-interval=2e-3 "
                              "--set=aux1.stiffness=2e7 --quiet --out=" + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(rowCount(out / "trajectory.csv"), 61);
+  EXPECT_EQ(readTrajectoryFile(out / "trajectory.csv").rows, 61);
+  expectOneRun(out);
   EXPECT_NE(readText(out / "summary.json").find("\"engine\": \"direct\""), std::string::npos);
 }
 
@@ -172,44 +201,55 @@ TEST(RunCommand, ConcurrentRunsIntoOneFolderNeverMixTheirFiles) {
     });
     ASSERT_EQ(a.get().exit_code, 0);
     ASSERT_EQ(b.get().exit_code, 0);
-    const int rows = rowCount(out / "trajectory.csv");
+    const int rows = readTrajectoryFile(out / "trajectory.csv").rows;
     const std::string summary = readText(out / "summary.json");
     ASSERT_TRUE(rows == 111 || rows == 121) << rows;
     EXPECT_NE(summary.find(rows == 111 ? "\"end_time_s\": 0.11" : "\"end_time_s\": 0.12"), std::string::npos)
         << "rows " << rows << " in a folder whose summary says otherwise";
+    expectOneRun(out);  // same length by chance is not enough: the same run
     EXPECT_EQ(listing(out), "summary.json trajectory.csv ");
     EXPECT_EQ(listing(out.parent_path()).find(out.filename().string() + "."), std::string::npos)
         << listing(out.parent_path());
   }
 }
 
-TEST(RunCommand, OutOfMemoryNamesTheSettingAndKeepsTheOriginalMessage) {
-  const fs::path out = scratch("out_of_memory");
-  // 0.3 s every 1e-13 s: a trajectory of 3e12 samples cannot be reserved.
+TEST(RunCommand, AnOutputGridTooFineForMemoryIsAModelErrorNamingTheSettings) {
+  const fs::path out = scratch("output_too_large");
+  // 0.3 s every 1e-13 s: 3e12 samples. The model reader refuses it before
+  // any engine reserves memory (the bad_alloc hint, for what still runs out
+  // of memory, is FailureHints.NameTheSettingsLikelyAtFault).
   const Outcome run = runApp("run " + kCaseC + " --output-interval 1e-13 --quiet --out " + out.string(),
                              Streams::StderrOnly);
-  EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("bad_alloc"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("simulation.output_interval"), std::string::npos) << run.output;
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  for (const char* text : {"end_time", "output_interval", "output samples", "raise output_interval or lower end_time"})
+    EXPECT_NE(run.output.find(text), std::string::npos) << text << " in: " << run.output;
+  EXPECT_EQ(run.output.find("bad_alloc"), std::string::npos) << "refused up front: " << run.output;
   EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(listing(out.parent_path()).find(out.filename().string() + "."), std::string::npos)
+      << "no private folder left: " << listing(out.parent_path());
 }
 
-// Depends on the engines' NaN detection (SimulationFailed, merged separately):
-// RK4 at 1e-4 s on case C diverges to an all-NaN trajectory. Until the direct
-// engine throws, the run "succeeds" with NaN in trajectory.csv, and this test
-// is skipped with a message instead of passing silently.
-TEST(RunCommand, DivergingRunKeepsThePartialTrajectory_NeedsEngineNaNDetection) {
+// RK4 at 1e-4 s on case C diverges: the direct engine finds a state that is
+// not finite and throws SimulationFailed with the samples up to there.
+TEST(RunCommand, DivergingRunKeepsThePartialTrajectory) {
   const fs::path out = scratch("diverging");
   const Outcome run = runApp("run " + kCaseC + " --engine direct --integrator rk4 --step 1e-4 --quiet --out " +
                              out.string(), Streams::StderrOnly);
-  if (run.exit_code == 0 && fs::exists(out / "trajectory.csv") &&
-      readText(out / "trajectory.csv").find("nan") != std::string::npos)
-    GTEST_SKIP() << "the direct engine does not detect NaN yet (SimulationFailed not thrown)";
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_TRUE(fs::exists(out / "trajectory.partial.csv"));
-  EXPECT_TRUE(fs::exists(out / "FAILED.txt"));
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_EQ(listing(out), "FAILED.txt trajectory.partial.csv ");
+  EXPECT_NE(run.output.find("simulation.step"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("partial results"), std::string::npos) << run.output;
+  EXPECT_NE(readText(out / "FAILED.txt").find("simulation.step"), std::string::npos) << readText(out / "FAILED.txt");
+  // What was written before the failure reads back: finite, whole rows.
+  const rotordrop::ModelDescription model = rotordrop::readModelFile(kCaseC);
+  std::vector<std::string> races;
+  for (const auto& race : model.races) races.push_back(race.name);
+  const rotordrop::Trajectory partial =
+      rotordrop::readTrajectoryCsvFile((out / "trajectory.partial.csv").string(), races);
+  ASSERT_FALSE(partial.samples.empty());
+  EXPECT_LT(partial.samples.back().time_s, model.simulation.end_time_s);
+  EXPECT_NE(readText(out / "FAILED.txt").find("run id: " + partial.statistics.run_id + "\n"), std::string::npos)
+      << "FAILED.txt and the partial trajectory name the same run";
 }
 
 }  // namespace
