@@ -37,6 +37,10 @@ target_link_libraries(rotordrop_analysis PUBLIC rotordrop_model Eigen3::Eigen)
 # includes it, so the installed package does not need it (BUILD_INTERFACE);
 # inside the build the app and the tests get it through this target.
 target_link_libraries(rotordrop_analysis PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# summary.json records the version and git revision of the build from the
+# generated rotordrop/Version.h; only RunSummary.cpp includes it. Linking the
+# target also makes the library build after the header is brought up to date.
+target_link_libraries(rotordrop_analysis PRIVATE rotordrop_version)
 
 install(TARGETS rotordrop_model rotordrop rotordrop_direct rotordrop_analysis
         EXPORT rotordropTargets

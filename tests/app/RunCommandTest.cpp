@@ -98,6 +98,27 @@ TEST(RunCommand, VersionNamesTheProjectVersionAndTheRevisionOfThisBuild) {
   EXPECT_EQ(revision + "\n", describe.output);
 }
 
+TEST(RunCommand, SummaryNamesTheVersionAndRevisionThatVersionPrints) {
+  const Outcome version = runApp("--version", Streams::StdoutOnly);
+  ASSERT_EQ(version.exit_code, 0);
+  std::smatch printed;
+  ASSERT_TRUE(std::regex_match(version.output, printed, std::regex("rotordrop (\\S+) \\(git (\\S+)\\)\n")))
+      << version.output;
+  const fs::path out = scratch("version_in_summary");
+  const Outcome run = runApp("run " + kCaseC + " --engine direct" + kShortRun + " --quiet --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json summary = readSummary(out);
+  EXPECT_EQ(summary["format"], "rotordrop-summary-2");
+  EXPECT_EQ(summary["rotordrop_version"], printed[1].str());
+  if (printed[2].str() == "unknown")
+    EXPECT_TRUE(summary["git_revision"].is_null()) << summary["git_revision"] << ": a build outside a checkout";
+  else
+    EXPECT_EQ(summary["git_revision"], printed[2].str());
+  // trajectory.csv's comment line names the same version.
+  EXPECT_NE(readTrajectoryFile(out / "trajectory.csv").comment.find(" version=" + printed[1].str()),
+            std::string::npos);
+}
+
 TEST(RunCommand, InvalidModelFailsWithFileAndLineAndWritesNothing) {
   const fs::path dir = scratch("invalid");
   fs::create_directories(dir);

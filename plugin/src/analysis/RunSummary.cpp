@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rotordrop/Version.h"
+
 namespace rotordrop {
 namespace {
 // ordered_json keeps the members in the documented order.
@@ -48,10 +50,13 @@ void addWhirl(Json& json, const WhirlAnalysis& whirl) {
   json["max_radius_over_clearance"] = number(whirl.max_radius_over_clearance);
 }
 
-// The revision rotordrop was built from is not known to the build yet (a
-// generated version header will provide it); summary.json says null rather
-// than guess.
-std::string gitRevision() { return ""; }
+// The revision rotordrop was built from, from the generated version header
+// (re-read on every build); null in summary.json when the build does not know
+// it (built outside a git checkout, or without git), rather than a guess.
+Json builtRevision() {
+  const std::string revision = rotordrop::gitRevision();
+  return revision.empty() || revision == "unknown" ? Json(nullptr) : Json(revision);
+}
 
 Json modelBlock(const ModelDescription& model, const DropMetrics& metrics) {
   Json json = Json::object();
@@ -194,9 +199,8 @@ void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
   const auto& stats = trajectory.statistics;
   json["format"] = kFormat;
   json["run_id"] = stats.run_id.empty() ? Json(nullptr) : Json(stats.run_id);
-  json["rotordrop_version"] = rotordropVersion();
-  const std::string revision = gitRevision();
-  json["git_revision"] = revision.empty() ? Json(nullptr) : Json(revision);
+  json["rotordrop_version"] = rotordrop::versionString();
+  json["git_revision"] = builtRevision();
   json["title"] = model.title;
   json["source_file"] = model.source_file;
   json["parameters"] = describeKeyParameters(model);
