@@ -25,6 +25,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import urllib.parse
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOCS = os.path.join(ROOT, "docs")
@@ -51,6 +52,47 @@ IMPACT_FORCE_TOLERANCE = 0.5        # "about 80 kN": within +-50 %
 DAMPED_WITHIN_S = 0.2 * 1.25        # "damped out in about 0.2 s": +25 %
 DAMPED_RMS_FRACTION = 0.1           # ... and RMS motion below 10 % of c
 DIFFERENT_MOTION_FRACTION = 0.1     # end masses differ by more than 10 % of c
+
+
+# summary.json formats this script reads (docs/results-format.md): format 2
+# adds run_id, rotordrop_version, git_revision and warnings to format 1.
+SUMMARY_FORMATS = ("rotordrop-summary-1", "rotordrop-summary-2")
+# rotordrop run's exit status 4: results written, figures not drawn.
+EXIT_FIGURES_FAILED = 4
+
+
+def read_trajectory(folder):
+    """trajectory.csv of a results folder: (run id or None, header, rows of
+    floats). The file may start with comment lines ("# rotordrop trajectory
+    run_id=ID version=V"), which csv.reader would take for the header."""
+    run_id = None
+    with open(os.path.join(folder, "trajectory.csv"), newline="") as f:
+        lines = []
+        for line in f:
+            if line.startswith("#"):
+                for field in line[1:].split():
+                    if field.startswith("run_id="):
+                        run_id = urllib.parse.unquote(field[len("run_id="):])
+                continue
+            lines.append(line)
+    rows = csv.reader(lines)
+    header = next(rows)
+    return run_id, header, [[float(v) for v in row] for row in rows if row]
+
+
+def read_summary(folder):
+    """summary.json of a results folder, checked to be a format this script
+    knows and to describe the same run as the folder's trajectory.csv."""
+    path = os.path.join(folder, "summary.json")
+    with open(path) as f:
+        summary = json.load(f)
+    if summary.get("format") not in SUMMARY_FORMATS:
+        raise ValueError(f"{path}: format {summary.get('format')!r}, expected one of {', '.join(SUMMARY_FORMATS)}")
+    run_id = summary.get("run_id")
+    csv_run_id, _, _ = read_trajectory(folder)
+    if run_id is not None and csv_run_id is not None and run_id != csv_run_id:
+        raise ValueError(f"{folder}: summary.json is run {run_id}, trajectory.csv run {csv_run_id}")
+    return summary
 
 
 def find_app():
@@ -80,10 +122,15 @@ class Runner:
         print("  " + " ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c
                              for c in command[1:]), file=sys.stderr, flush=True)
         done = subprocess.run(command, capture_output=True, text=True)
-        if done.returncode != 0:
+        if done.returncode == EXIT_FIGURES_FAILED:
+            # The numeric results are there; only the figure is missing.
+            print(f"  {name}: figures not drawn: {done.stderr.strip()}", file=sys.stderr)
+        elif done.returncode != 0:
             return Result(name, out, None, done.stderr.strip() or done.stdout.strip())
-        with open(os.path.join(out, "summary.json")) as f:
-            return Result(name, out, json.load(f), None)
+        try:
+            return Result(name, out, read_summary(out), None)
+        except (OSError, ValueError) as error:
+            return Result(name, out, None, str(error))
 
 
 class Result:
@@ -113,17 +160,14 @@ class Result:
         first, last = self.end_stations()
         drop = self.summary["model"]["drop_time_s"]
         largest = 0.0
-        with open(os.path.join(self.folder, "trajectory.csv")) as f:
-            rows = csv.reader(f)
-            header = next(rows)
-            col = {name: i for i, name in enumerate(header)}
-            x1, y1 = col[first + ".x [m]"], col[first + ".y [m]"]
-            x3, y3 = col[last + ".x [m]"], col[last + ".y [m]"]
-            for row in rows:
-                if float(row[0]) < drop:
-                    continue
-                largest = max(largest, math.hypot(float(row[x1]) - float(row[x3]),
-                                                  float(row[y1]) - float(row[y3])))
+        _, header, rows = read_trajectory(self.folder)
+        col = {name: i for i, name in enumerate(header)}
+        x1, y1 = col[first + ".x [m]"], col[first + ".y [m]"]
+        x3, y3 = col[last + ".x [m]"], col[last + ".y [m]"]
+        for row in rows:
+            if row[0] < drop:
+                continue
+            largest = max(largest, math.hypot(row[x1] - row[x3], row[y1] - row[y3]))
         return largest
 
 
@@ -131,15 +175,12 @@ class Result:
         """Dominant frequency of the station's horizontal motion (y) in a time
         window, from the zero crossings of y about its mean."""
         times, values = [], []
-        with open(os.path.join(self.folder, "trajectory.csv")) as f:
-            rows = csv.reader(f)
-            col = {name: i for i, name in enumerate(next(rows))}
-            y = col[station + ".y [m]"]
-            for row in rows:
-                t = float(row[0])
-                if start_s <= t <= end_s:
-                    times.append(t)
-                    values.append(float(row[y]))
+        _, header, rows = read_trajectory(self.folder)
+        y = {name: i for i, name in enumerate(header)}[station + ".y [m]"]
+        for row in rows:
+            if start_s <= row[0] <= end_s:
+                times.append(row[0])
+                values.append(row[y])
         if len(values) < 3:
             return float("nan")
         mean = sum(values) / len(values)
@@ -181,6 +222,17 @@ def first_impact_estimate(summary, contact):
     m_red = station["mass_kg"] * race["mass_kg"] / (station["mass_kg"] + race["mass_kg"])
     v = math.sqrt(2 * g * spec["radial_clearance_m"])
     return v, m_red, v * math.sqrt(spec["contact_stiffness"] * m_red) + spec["contact_damping_N_s_m"] * v
+
+
+def built_from(results):
+    """What the report's runs were made with: "VERSION, git REV" from their
+    summaries (format 2), else the source tree's revision."""
+    versions = sorted({(r.summary.get("rotordrop_version"), r.summary.get("git_revision"))
+                       for r in results if r.ok and r.summary.get("rotordrop_version")},
+                      key=str)
+    if not versions:
+        return git_revision()
+    return "; ".join(v + (f", git {rev}" if rev else ", git revision unknown") for v, rev in versions)
 
 
 def git_revision():
@@ -292,7 +344,8 @@ def write_report(app, base, probes):
     sim = {key: base[key, "simbody"] for key, _, _, _ in CASES}
     add("# Validation against the seed paper")
     add("")
-    add("> Generated by `scripts/make_validation_report.py` (rotordrop " + git_revision() +
+    add("> Generated by `scripts/make_validation_report.py` (rotordrop " +
+        built_from(list(base.values()) + [r for _, _, _, r in probes]) +
         "); do not edit by hand, rerun the script. Metrics are defined in "
         "[metrics.md](metrics.md).")
     add("")
@@ -325,6 +378,22 @@ def write_report(app, base, probes):
         if needed:
             add("**What would produce it (measured):** " + needed)
             add("")
+
+    # --- validity warnings of the paper cases (summary format 2).
+    warned = [(key, engine, w) for (key, engine), r in sorted(base.items())
+              for w in r.summary.get("warnings", [])]
+    if warned:
+        add("## Validity warnings")
+        add("")
+        add("What the runs of the five cases flagged as outside the model's validity range "
+            "(codes in [metrics.md](metrics.md)):")
+        add("")
+        add("| case | engine | code | element | time [s] | message |")
+        add("|---|---|---|---|---|---|")
+        for key, engine, w in warned:
+            add("| {} | {} | {} | {} | {} | {} |".format(key, engine, w["code"], w["element"] or "–",
+                                                        fmt(w["time_s"], "{:.4f}"), w["message"]))
+        add("")
 
     # --- metrics tables.
     add("## Metrics of the five cases")
