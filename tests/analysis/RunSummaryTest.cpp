@@ -130,8 +130,13 @@ TEST(RunSummaryJson, NamesTheRunTheVersionAndItsWarnings) {
   const auto summary = nlohmann::json::parse(summaryText(model, trajectory, metrics));
   EXPECT_EQ(summary.at("run_id"), "20261215T115033Z-4f2a");
   EXPECT_EQ(summary.at("rotordrop_version"), projectVersion());
-  // Not known to the build yet: null rather than a made-up revision.
-  EXPECT_TRUE(summary.at("git_revision").is_null());
+  // The build's revision, or null outside a checkout (never "unknown" or
+  // empty); RunCommand.SummaryNamesTheVersionAndRevisionThatVersionPrints
+  // checks that it is the one `rotordrop --version` prints.
+  const auto& revision = summary.at("git_revision");
+  EXPECT_TRUE(revision.is_null() || (revision.is_string() && !revision.get<std::string>().empty() &&
+                                     revision != "unknown"))
+      << revision;
   const auto& warnings = summary.at("warnings");
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_EQ(warnings[0].at("code"), "penetration_beyond_limit");
