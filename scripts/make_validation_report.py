@@ -458,7 +458,14 @@ def write_report(app, base, probes):
     add("")
     add("Impact counts of a chaotic bouncing motion are not expected to agree exactly between two "
         "integrators (see claim 5: a 1 µm difference changes the motion); first contact, "
-        "peak force and the motion class are.")
+        "peak force and the motion class are, except in case D: it amplifies differences "
+        "exponentially from the first bounces on and has two outcomes, bouncing and a late "
+        "backward whirl ([sensitivity.md](sensitivity.md)), so two integrators at accuracy 1e-6 "
+        "may end in different ones. Since the engines no longer stop at output times (their "
+        "steps are bounded by the contacts, not by the 10 µs output grid), the steps taken here "
+        "are those of the models' own settings; the robust metrics moved by the integration "
+        "tolerance against the previous report, and the direct engine's case D now ends in the "
+        "whirl outcome, with the validity warnings listed above.")
     add("")
 
     # --- probes.
