@@ -15,6 +15,7 @@
 #include <iostream>
 #include <string>
 
+#include "common/TestDirectory.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/model/ModelSchema.h"
 
@@ -51,13 +52,7 @@ void readInLimitedChildAndExpect(const std::string& path, const std::string& fil
 
 class FileLimits : public ::testing::Test {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("rotordrop_file_limits_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
+  void SetUp() override { directory_ = test::freshTestDirectory("rotordrop_file_limits"); }
   void TearDown() override { fs::remove_all(directory_); }
 
   std::string path(const std::string& relative) const { return (directory_ / relative).string(); }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/TestDirectory.h"
 #include "rotordrop/model/ModelReader.h"
 
 namespace rotordrop {
@@ -496,10 +497,7 @@ TEST(ModelErrors, TheRootAcceptsAndIgnoresXmlSchemaInstanceMarkup) {
 class IncludeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("rotordrop_include_test_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
+    directory_ = test::freshTestDirectory("rotordrop_include_test");
     fs::create_directories(directory_ / "cases");
   }
   void TearDown() override { fs::remove_all(directory_); }

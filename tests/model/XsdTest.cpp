@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/TestDirectory.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/model/ModelSchema.h"
 
@@ -58,13 +59,7 @@ Lint xmllint(const fs::path& file) {
 
 class TempFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("rotordrop_xsd_test_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
+  void SetUp() override { directory_ = test::freshTestDirectory("rotordrop_xsd_test"); }
   void TearDown() override { fs::remove_all(directory_); }
 
   fs::path write(const std::string& name, const std::string& text) {
