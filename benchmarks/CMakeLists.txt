@@ -2,6 +2,7 @@
 #   rotordrop_benchmark       every paper case in every engine/integrator, medians and ratios
 #   rotordrop_rhs_benchmark   Google Benchmark of one right-hand-side evaluation
 #   rotordrop_sensitivity     the perturbation study of docs/sensitivity.md
+#   rotordrop_output_interval_benchmark  cost against the output interval (docs/performance.md)
 add_executable(rotordrop_benchmark PaperCasesBenchmark.cpp)
 target_link_libraries(rotordrop_benchmark PRIVATE rotordrop rotordrop_direct)
 target_compile_definitions(rotordrop_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
@@ -17,3 +18,9 @@ add_executable(rotordrop_sensitivity SensitivityStudy.cpp)
 target_link_libraries(rotordrop_sensitivity PRIVATE rotordrop_direct rotordrop_model)
 target_compile_definitions(rotordrop_sensitivity PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(rotordrop_sensitivity PRIVATE -Wall -Wextra)
+
+# Wall time, evaluations and steps against the output interval (docs/performance.md).
+add_executable(rotordrop_output_interval_benchmark OutputIntervalBenchmark.cpp)
+target_link_libraries(rotordrop_output_interval_benchmark PRIVATE rotordrop rotordrop_direct)
+target_compile_definitions(rotordrop_output_interval_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_options(rotordrop_output_interval_benchmark PRIVATE -Wall -Wextra)
