@@ -174,6 +174,12 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
   grid.takeUpTo(0.0, [&](long long, double, bool) { emit(0.0, y); });
   restartRecorder();
 
+  // Made once, not per step: the step record reuses its storage.
+  TrajectorySample step_end;
+  const StepInterpolant interpolant = [&](double at) {
+    integrator.interpolate(at, scratch);
+    return formulation.sample(at, scratch);
+  };
   auto on_step = [&](double /*t_start*/, double t_end, const Eigen::VectorXd& y_end) {
     grid.takeUpTo(t_end, [&](long long k, double t_output, bool at_step_end) {
       if (at_step_end) {
@@ -184,11 +190,9 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
       }
       if (progress && grid.reportsProgress(k)) progress(t_output, end);
     });
-    recorder.step(formulation.sample(t_end, y_end), formulation.kineticEnergy(y_end),
-                  formulation.kineticEnergyRate(y_end, integrator.endDerivative()), [&](double at) {
-                    integrator.interpolate(at, scratch);
-                    return formulation.sample(at, scratch);
-                  });
+    formulation.sampleInto(t_end, y_end, step_end);
+    recorder.step(step_end, formulation.kineticEnergy(y_end),
+                  formulation.kineticEnergyRate(y_end, integrator.endDerivative()), interpolant);
   };
 
   try {

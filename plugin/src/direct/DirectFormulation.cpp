@@ -348,20 +348,25 @@ void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
 
 TrajectorySample DirectFormulation::sample(double t, const Eigen::VectorXd& y) const {
   TrajectorySample s;
+  sampleInto(t, y, s);
+  return s;
+}
+
+void DirectFormulation::sampleInto(double t, const Eigen::VectorXd& y, TrajectorySample& s) const {
   s.time_s = t;
+  s.stations.resize(station_count_);
+  s.races.resize(body_count_ - station_count_);
+  s.contacts.resize(contacts_.size());
   for (int k = 0; k < body_count_; ++k) {
-    BodySample b;
+    BodySample& b = k < station_count_ ? s.stations[k] : s.races[k - station_count_];
     b.x_m = y[positionOffset(k)];
     b.y_m = y[positionOffset(k) + 1];
     b.spin_rad_s = y[velocityOffset(k) + 2];
-    (k < station_count_ ? s.stations : s.races).push_back(b);
   }
   for (int j = 0; j < contactCount(); ++j) {
     const ContactEvaluation e = evaluateContact(j, y);
-    s.contacts.push_back({e.penetration_m, e.normal_force_N, e.friction_force_N,
-                          e.slip_velocity_m_s});
+    s.contacts[j] = {e.penetration_m, e.normal_force_N, e.friction_force_N, e.slip_velocity_m_s};
   }
-  return s;
 }
 
 EnergyBreakdown DirectFormulation::energy(const Eigen::VectorXd& y) const {

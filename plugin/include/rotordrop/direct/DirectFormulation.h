@@ -94,6 +94,9 @@ class DirectFormulation {
 
   /// Trajectory sample of state y at time t (positions, spins, contacts).
   TrajectorySample sample(double t, const Eigen::VectorXd& y) const;
+  /// The same into an existing sample, reusing its storage (no allocation
+  /// once it has the model's sizes): for the per-step record.
+  void sampleInto(double t, const Eigen::VectorXd& y, TrajectorySample& out) const;
 
   /// Mechanical energy (the cross-coupled fluid-film part is reported as
   /// 1/2 r^T K r like docs/theory.md, which is conserved only for symmetric K).
