@@ -34,8 +34,13 @@ constexpr rlim_t kChildAddressSpaceBytes = 1024ull * 1024 * 1024;
 void readInLimitedChildAndExpect(const std::string& path, const std::string& file, int line,
                                  const std::string& part) {
   alarm(kChildSeconds);
+#ifndef __SANITIZE_ADDRESS__
+  // AddressSanitizer reserves terabytes of address space for its shadow
+  // memory, so under it the cap would fail every child; the alarm and the
+  // normal build's run of these tests still catch endless reading.
   const rlimit limit{kChildAddressSpaceBytes, kChildAddressSpaceBytes};
   setrlimit(RLIMIT_AS, &limit);
+#endif
   try {
     readModelFile(path);
     std::cerr << "accepted " << path;

@@ -312,6 +312,10 @@ TEST(OutputSize, ASetOnTheCommandLineIsReportedThere) {
 }
 
 TEST(OutputSize, TheEstimateMatchesWhatATrajectoryAllocates) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer's allocator does not report through mallinfo2; the "
+                  "normal build runs this test";
+#endif
   // The paper rig's shape: 3 stations, 2 races, 3 contacts.
   constexpr int kSamples = 20000;
   const struct mallinfo2 before = mallinfo2();
