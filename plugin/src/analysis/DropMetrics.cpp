@@ -250,7 +250,8 @@ ContactMetrics contactMetrics(const ModelDescription& model, const Trajectory& t
 
 StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& trajectory,
                               const StepHistory& history, std::size_t index,
-                              const std::vector<TimeWindow>& windows) {
+                              const std::vector<TimeWindow>& windows,
+                              const std::vector<ContactMetrics>& contacts) {
   StationMetrics metrics;
   metrics.name = model.stations[index].name;
   metrics.radial_clearance_m = kNaN;
@@ -301,15 +302,12 @@ StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& t
   // the distance from the ring centre is the clearance plus the penetration.
   metrics.max_radius_m = std::max(metrics.max_radius_m, history.stations[index].max_radius_m);
   metrics.max_radius_over_clearance = metrics.max_radius_m / metrics.radial_clearance_m;
-  for (std::size_t c = 0; history.recorded && c < model.ring_contacts.size(); ++c)
-    if (model.ring_contacts[c].name == metrics.contact) {
-      double deepest_m = history.contacts[c].max_penetration_m;
-      for (const auto& episode : history.contacts[c].episodes)
-        deepest_m = std::max(deepest_m, episode.peak_penetration_m);
-      metrics.max_relative_radius_over_clearance =
-          std::max(metrics.max_relative_radius_over_clearance,
-                   1.0 + deepest_m / metrics.radial_clearance_m);
-    }
+  if (history.recorded)
+    for (const auto& contact : contacts)
+      if (contact.name == metrics.contact)
+        metrics.max_relative_radius_over_clearance =
+            std::max(metrics.max_relative_radius_over_clearance,
+                     1.0 + contact.peak_penetration_m / metrics.radial_clearance_m);
   for (const auto& window : windows) {
     StationWindowMetrics w;
     w.window = window;
@@ -380,7 +378,7 @@ DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& 
     metrics.contacts.push_back(
         contactMetrics(model, trajectory, history, c, metrics.windows, settings));
   for (std::size_t s = 0; s < model.stations.size(); ++s)
-    metrics.stations.push_back(stationMetrics(model, trajectory, history, s, metrics.windows));
+    metrics.stations.push_back(stationMetrics(model, trajectory, history, s, metrics.windows, metrics.contacts));
 
   auto& rotor = metrics.rotor;
   rotor.initial_spin_rad_s = rotorSpin(model, trajectory.samples.front());
@@ -391,7 +389,7 @@ DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& 
   rotor.speed_loss_rad_s = rotor.spin_at_drop_rad_s - rotor.final_spin_rad_s;
   rotor.speed_loss_fraction =
       rotor.spin_at_drop_rad_s != 0 ? rotor.speed_loss_rad_s / rotor.spin_at_drop_rad_s : kNaN;
-  metrics.warnings = checkValidity(model, trajectory, metrics);
+  metrics.warnings = checkValidity(model, trajectory, history, metrics);
   return metrics;
 }
 

@@ -23,17 +23,17 @@ std::string micrometres(double metres) { return format(metres * 1e6) + " um"; }
 
 std::vector<ValidityWarning> checkValidity(const ModelDescription& model,
                                            const Trajectory& trajectory,
+                                           const StepHistory& history,
                                            const DropMetrics& metrics) {
   const ValidityLimits& limits = metrics.settings.validity;
   std::vector<ValidityWarning> warnings;
-  const StepHistory& history = trajectory.step_history;
 
   for (const auto& contact : metrics.contacts) {
     const double limit_m = limits.max_penetration_fraction * contact.radial_clearance_m;
     if (contact.peak_penetration_m > limit_m) {
       double time_s = kNaN;
       for (std::size_t c = 0; c < model.ring_contacts.size(); ++c)
-        if (model.ring_contacts[c].name == contact.name && c < history.contacts.size())
+        if (model.ring_contacts[c].name == contact.name)
           time_s = history.contacts[c].max_penetration_time_s;
       warnings.push_back(
           {"penetration_beyond_limit", contact.name, time_s,
@@ -55,16 +55,8 @@ std::vector<ValidityWarning> checkValidity(const ModelDescription& model,
           !(contact.radial_clearance_m >= clearance_m))
         clearance_m = contact.radial_clearance_m;
     if (std::isnan(clearance_m)) continue;
-    double radius_m = 0, time_s = kNaN;
-    if (r < history.races.size()) {
-      radius_m = history.races[r].max_radius_m;
-      time_s = history.races[r].max_radius_time_s;
-    }
-    for (const auto& sample : trajectory.samples)
-      if (std::hypot(sample.races[r].x_m, sample.races[r].y_m) > radius_m) {
-        radius_m = std::hypot(sample.races[r].x_m, sample.races[r].y_m);
-        time_s = sample.time_s;
-      }
+    const double radius_m = history.races[r].max_radius_m;
+    const double time_s = history.races[r].max_radius_time_s;
     if (radius_m > limits.max_race_displacement_fraction * clearance_m)
       warnings.push_back({"race_beyond_support_range", model.races[r].name, time_s,
                           "the race moved " + micrometres(radius_m) + " = " +
@@ -77,9 +69,7 @@ std::vector<ValidityWarning> checkValidity(const ModelDescription& model,
     if (std::isnan(station.radial_clearance_m)) continue;
     if (station.max_radius_over_clearance > limits.max_station_radius_fraction) {
       const int index = model.stationIndex(station.name);
-      const double time_s = index >= 0 && static_cast<std::size_t>(index) < history.stations.size()
-                                ? history.stations[index].max_radius_time_s
-                                : kNaN;
+      const double time_s = index >= 0 ? history.stations[index].max_radius_time_s : kNaN;
       warnings.push_back({"station_beyond_range", station.name, time_s,
                           "the shaft moved " + micrometres(station.max_radius_m) + " = " +
                               format(station.max_radius_over_clearance) +

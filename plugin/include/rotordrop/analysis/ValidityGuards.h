@@ -31,8 +31,11 @@ namespace rotordrop {
 ///                             resolve the impacts (the metrics do)
 ///   failure_after_end         a failure is scheduled at or after the end time
 ///                             and never acts: the run has no drop
+/// history is the one the metrics were computed from (the trajectory's own,
+/// or the one derived from its samples), so guards and metrics agree.
 std::vector<ValidityWarning> checkValidity(const ModelDescription& model,
                                            const Trajectory& trajectory,
+                                           const StepHistory& history,
                                            const DropMetrics& metrics);
 
 }  // namespace rotordrop
