@@ -477,7 +477,7 @@ double outputSampleBytes(std::size_t station_count, std::size_t race_count,
   const double bodies = static_cast<double>(station_count) + static_cast<double>(race_count);
   const double payload = kDouble * (1 + 3 * bodies + 4 * static_cast<double>(contact_count));
   const int blocks = (station_count > 0) + (race_count > 0) + (contact_count > 0);
-  return payload + 3 * kVectorHeader + blocks * kHeapBlockOverhead;
+  return payload + 4 * kVectorHeader + blocks * kHeapBlockOverhead;
 }
 
 const AttributeSchema* ElementSchema::attribute(const std::string& attribute_name) const {

@@ -37,7 +37,7 @@ constexpr double kMaxOutputBytes = 2.0 * 1024 * 1024 * 1024;
 constexpr int kMaxRotorElements = 10000;
 
 /// Estimated bytes of one output sample in memory: the time, x, y and spin
-/// per station and race, four doubles per contact, the three std::vector
+/// per station and race, four doubles per contact, the four std::vector
 /// headers of a sample and one heap block (with its allocator header) per
 /// non-empty vector; within a few per cent of what glibc allocates for a
 /// TrajectorySample (tests/model/ValueLimitsTest.cpp measures it).

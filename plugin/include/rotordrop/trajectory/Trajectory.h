@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "rotordrop/trajectory/OutputChannel.h"
 #include "rotordrop/trajectory/StepHistory.h"
 
 namespace rotordrop {
@@ -33,6 +34,8 @@ struct TrajectorySample {
   std::vector<BodySample> stations;  // in model order
   std::vector<BodySample> races;     // in model order
   std::vector<ContactSample> contacts;  // in model order
+  /// Values of Trajectory::channels, in that order.
+  std::vector<double> channels;
 };
 
 /// Cost of producing a trajectory, as measured by the engine that made it.
@@ -52,6 +55,9 @@ struct Trajectory {
   std::vector<std::string> station_names;
   std::vector<std::string> race_names;
   std::vector<std::string> contact_names;
+  /// The elements' own outputs (OutputChannel.h); every sample holds one
+  /// value per channel.
+  std::vector<OutputChannel> channels;
   std::vector<TrajectorySample> samples;
   /// Resolved on every accepted step by the engine (empty for a trajectory
   /// read back from CSV).
