@@ -32,6 +32,7 @@
 #include "rotordrop/analysis/TrajectoryComparison.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
+#include "rotordrop/study/EnsembleStatistics.h"
 
 namespace rotordrop::app {
 namespace {
@@ -412,18 +413,16 @@ int run(const Options& o) {
       }
       row.simbody = ensembleOf(simbody_runs, i);
       row.direct = ensembleOf(direct_runs, i);
-      // Spread over the perturbed runs and the unperturbed one.
-      auto withBase = [&](Ensemble e, double base) {
-        if (!std::isnan(base)) {
-          e.min = std::isnan(e.min) ? base : std::min(e.min, base);
-          e.max = std::isnan(e.max) ? base : std::max(e.max, base);
-        }
-        return e;
+      // The unperturbed run and the perturbed ones form each engine's
+      // ensemble, judged by the rule a design study uses (study::isRobust),
+      // so that `compare` and `study` call the same point robust.
+      auto ensembleValues = [&](const std::vector<RunMetrics>& runs, double base) {
+        std::vector<double> values{base};
+        for (const auto& r : runs) values.push_back(r.values[i]);
+        return values;
       };
-      const Ensemble se = withBase(row.simbody, a), de = withBase(row.direct, b);
-      const bool nan_mixed = (row.simbody.count != o.perturbations) || (row.direct.count != o.perturbations);
-      row.robust = !nan_mixed && se.spread() <= tol && de.spread() <= tol;
-      if (std::isnan(a) && std::isnan(b) && row.simbody.count == 0 && row.direct.count == 0) row.robust = true;
+      row.robust = study::isRobust(ensembleValues(simbody_runs, a), tol) &&
+                   study::isRobust(ensembleValues(direct_runs, b), tol);
     }
     const bool point_ok = agree(a, b, tol);
     if (spec.deterministic) {

@@ -3,6 +3,7 @@
 // by an absurdly tight contact-time tolerance), and 1 - not 3 - when nothing
 // could be compared because the model is invalid or a run failed.
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -83,3 +85,36 @@ TEST(CompareCommand, ExitsOneNotThreeWhenARunFails) {
 }
 
 }  // namespace
+
+// With perturbations, a metric is robust exactly when each engine's ensemble
+// (the unperturbed run and the perturbed ones) passes the design study's
+// rule (docs/study-format.md): undefined in every run, or defined in every
+// run with max - min within the tolerance. Restated here from the values the
+// report itself gives, so that compare and study cannot drift apart.
+TEST(CompareCommand, CallsAMetricRobustByTheStudyRule) {
+  ASSERT_TRUE(std::filesystem::exists(ROTORDROP_APP));
+  const int perturbations = 2;
+  const CommandResult r = runCommand(std::string(ROTORDROP_APP) + " compare " + kCase + kShort +
+                                     " --perturbations " + std::to_string(perturbations) + " --json");
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
+  const auto report = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  int robust = 0, sensitive = 0;
+  for (const auto& metric : report.at("metrics")) {
+    if (!metric.contains("robust")) continue;
+    const double tolerance = metric.at("tolerance").get<double>();
+    auto engineIsRobust = [&](const char* base_key, const char* ensemble_key) {
+      const auto& base = metric.at(base_key);
+      const auto& ensemble = metric.at(ensemble_key);
+      const int defined = ensemble.at("count").get<int>() + (base.is_null() ? 0 : 1);
+      if (defined == 0) return true;
+      if (defined != perturbations + 1) return false;
+      const double b = base.get<double>();
+      return std::max(ensemble.at("max").get<double>(), b) - std::min(ensemble.at("min").get<double>(), b) <=
+             tolerance;
+    };
+    const bool expected = engineIsRobust("simbody", "simbody_perturbed") && engineIsRobust("direct", "direct_perturbed");
+    EXPECT_EQ(metric.at("robust").get<bool>(), expected) << metric.dump();
+    (expected ? robust : sensitive) += 1;
+  }
+  EXPECT_GT(robust, 0) << r.output;
+}
