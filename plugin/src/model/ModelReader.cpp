@@ -22,6 +22,8 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <typeindex>
+#include <typeinfo>
 #include <utility>
 
 #include "rotordrop/model/ModelSchema.h"
@@ -112,14 +114,6 @@ std::string kindPhrase(const AttributeSchema& attribute) {
     case QuantityKind::FormatVersion: return "the format version 1";
     default: return "a text";
   }
-}
-
-// The enum value of a keyword the schema has already accepted as a choice.
-template <class Enum, std::size_t N>
-Enum fromKeyword(const std::string& word, const Enum (&values)[N]) {
-  for (const Enum value : values)
-    if (word == keyword(value)) return value;
-  throw std::logic_error("schema choice '" + word + "' has no value in ModelDescription.h");
 }
 
 // ---------------------------------------------------------------------------
@@ -571,6 +565,28 @@ class ElementValues {
   const RawElement& element_;
 };
 
+/// Converts every attribute of the element that its declaration binds to a
+/// member of Description (ModelSchema.h: unit, range, choice word, default)
+/// into that member, in the declaration's order; the caller converts the
+/// rest (checked references, alternative forms, derived values) and checks
+/// across attributes.
+template <class Description>
+void convertBound(const ElementValues& values, Description& description) {
+  for (const auto& attribute : values.raw().schema->attributes) {
+    const AttributeBinding& binding = attribute.binding;
+    if (!binding.bound()) continue;
+    if (binding.owner != std::type_index(typeid(Description)))
+      throw std::logic_error("rotordrop reader: <" + values.raw().schema->name + "> attribute '" +
+                             attribute.name + "' is bound to another description");
+    if (attribute.kind == QuantityKind::Choice)
+      binding.set_word(&description, values.choice(attribute.name));
+    else if (isNumericKind(attribute.kind))
+      binding.set_number(&description, values.number(attribute.name));
+    else
+      binding.set_word(&description, values.text(attribute.name));
+  }
+}
+
 class Converter {
  public:
   explicit Converter(const FlatModel& flat) : flat_(flat) {
@@ -670,19 +686,13 @@ class Converter {
   }
 
   static void readGravity(const ElementValues& values, ModelDescription& model) {
-    model.gravity_m_s2[0] = values.number("x");
-    model.gravity_m_s2[1] = values.number("y");
+    convertBound(values, model);
     model.gravity_m_s2[2] = 0.0;  // the rotor axis: motion is planar
   }
 
   static StationDescription readStation(const ElementValues& values) {
     StationDescription station;
-    station.name = values.text("name");
-    station.mass_kg = values.number("mass");
-    station.polar_inertia_kg_m2 = values.number("polar_inertia");
-    station.unbalance_eccentricity_m = values.number("unbalance");
-    station.shaft_radius_m = values.number("shaft_radius");
-    station.initial_spin_rad_s = values.number("spin");
+    convertBound(values, station);
     station.source_line = values.line();
     return station;
   }
@@ -691,21 +701,15 @@ class Converter {
 
   static HousingDescription readHousing(const ElementValues& values) {
     HousingDescription housing;
-    housing.name = values.text("name");
-    housing.mass_kg = values.number("mass");
-    housing.diametral_inertia_kg_m2 = values.number("diametral_inertia");
-    housing.position_m = values.number("position");
+    convertBound(values, housing);
     housing.source_line = values.line();
     return housing;
   }
 
   MountDescription readMount(const ElementValues& values, const ModelDescription& model) const {
     MountDescription mount;
-    mount.name = values.text("name");
     mount.housing = housingReference(values, model);
-    mount.position_m = values.number("position");
-    mount.stiffness_N_m = values.number("stiffness");
-    mount.damping_N_s_m = values.number("damping");
+    convertBound(values, mount);
     mount.source_line = values.line();
     return mount;
   }
@@ -743,10 +747,7 @@ class Converter {
 
   static RaceDescription readRace(const ElementValues& values) {
     RaceDescription race;
-    race.name = values.text("name");
-    race.mass_kg = values.number("mass");
-    race.polar_inertia_kg_m2 = values.number("polar_inertia");
-    race.initial_spin_rad_s = values.number("spin");
+    convertBound(values, race);
     race.source_line = values.line();
     return race;
   }
@@ -755,8 +756,7 @@ class Converter {
 
   static MaterialDescription readMaterial(const ElementValues& values) {
     MaterialDescription material;
-    material.name = values.text("name");
-    material.youngs_modulus_Pa = values.number("youngs_modulus");
+    convertBound(values, material);
     const bool has_shear = values.has("shear_modulus"), has_poisson = values.has("poisson_ratio");
     if (has_shear && has_poisson)
       throw values.error("poisson_ratio",
@@ -783,8 +783,6 @@ class Converter {
                 formatSi(modulus / (2 * material.shear_modulus_Pa) - 1, "") +
                 "); expected a shear modulus > youngs_modulus / 3 for an isotropic material");
     }
-    material.density_kg_m3 = values.number("density");
-    material.stiffness_damping_s = values.number("stiffness_damping");
     material.source_line = values.line();
     return material;
   }
@@ -798,13 +796,7 @@ class Converter {
                        "; expected at most one <rotor> per model");
     rotor_element_ = &values.raw();
     RotorDescription rotor;
-    rotor.name = values.text("name");
-    rotor.initial_spin_rad_s = values.number("spin");
-    rotor.max_element_length_m = values.number("max_element_length");
-    rotor.mass = fromKeyword(values.choice("mass"), kMassDiscretisations);
-    rotor.start_at_equilibrium = values.choice("start") == kStartAtEquilibriumKeyword;
-    rotor.reduction = fromKeyword(values.choice("reduction"), kRotorReductions);
-    rotor.modes_below_rad_s = values.number("modes_below");
+    convertBound(values, rotor);
     rotor.source_line = values.line();
     return rotor;
   }
@@ -821,11 +813,8 @@ class Converter {
 
   ShaftSectionDescription readSection(const ElementValues& values) const {
     ShaftSectionDescription section;
-    section.name = values.text("name");
     section.rotor = reference(values, "rotor", {"rotor"}, "rotor");
-    section.length_m = values.number("length");
-    section.outer_diameter_m = values.number("outer_diameter");
-    section.inner_diameter_m = values.number("inner_diameter");
+    convertBound(values, section);
     checkBore(values, section.inner_diameter_m, section.outer_diameter_m);
     section.material = reference(values, "material", {"material"}, "material");
     const double elements = values.number("elements");
@@ -840,10 +829,10 @@ class Converter {
 
   DiskDescription readDisk(const ElementValues& values, const ModelDescription& model) const {
     DiskDescription disk;
-    disk.name = values.text("name");
     disk.rotor = reference(values, "rotor", {"rotor"}, "rotor");
-    // Checked against the rotor's length once all its sections are read.
-    disk.position_m = values.number("position");
+    // The position is checked against the rotor's length once all its
+    // sections are read.
+    convertBound(values, disk);
     static const char* const kInertias[] = {"mass", "polar_inertia", "diametral_inertia"};
     static const char* const kGeometry[] = {"width", "outer_diameter", "inner_diameter", "material"};
     const char* geometry_given = nullptr;
@@ -890,8 +879,6 @@ class Converter {
       disk.polar_inertia_kg_m2 = values.number("polar_inertia");
       disk.diametral_inertia_kg_m2 = values.number("diametral_inertia");
     }
-    disk.unbalance_kg_m = values.number("unbalance");
-    disk.unbalance_phase_rad = values.number("unbalance_phase");
     disk.source_line = values.line();
     return disk;
   }
@@ -906,7 +893,7 @@ class Converter {
 
   /// The attribute an attachable element names its station with.
   static std::string stationAttribute(const ElementValues& values) {
-    return values.raw().schema->name == "perturbation" ? "body" : "station";
+    return values.raw().schema->attachment_attribute;
   }
 
   /// Checks that a position lies on the rotor (the sections are all read).
@@ -1003,8 +990,7 @@ class Converter {
     const RotorDescription& rotor = model.rotors.front();
     const ElementValues rotor_values(*rotor_element_);
     for (const auto& element : flat_.elements) {
-      const std::string& tag = element.schema->name;
-      if (tag == "station" || tag == "shaft")
+      if (element.schema->lumped_rotor_part)
         throw ModelError(element.file, element.line,
                          element.label() + " is part of a lumped rotor, but the model has the "
                          "flexible <rotor name=\"" + rotor.name + "\"> at " + rotor_element_->file +
@@ -1020,10 +1006,7 @@ class Converter {
 
     std::vector<double> positions;
     for (const auto& element : flat_.elements) {
-      const std::string& tag = element.schema->name;
-      if (tag != "magnetic_bearing" && tag != "fluid_film_bearing" && tag != "ring_contact" &&
-          tag != "perturbation")
-        continue;
+      if (!element.schema->attachable()) continue;
       const std::optional<double> position = attachmentPosition(ElementValues(element), model);
       if (position) positions.push_back(*position);
     }
@@ -1106,7 +1089,6 @@ class Converter {
 
   ShaftCouplingDescription readShaft(const ElementValues& values) const {
     ShaftCouplingDescription shaft;
-    shaft.name = values.text("name");
     shaft.stations = values.names("stations");
     for (std::size_t i = 0; i < shaft.stations.size(); ++i) {
       reference(values, "stations", {"station"}, "station", shaft.stations[i]);
@@ -1118,10 +1100,7 @@ class Converter {
     if (shaft.stations.size() < 2)
       throw values.error("stations", "attribute 'stations' lists only one station; expected at "
                                      "least two stations to couple");
-    shaft.bending_stiffness_N_m = values.number("bending_stiffness");
-    shaft.bending_damping_N_s_m = values.number("bending_damping");
-    shaft.torsional_stiffness_N_m_rad = values.number("torsional_stiffness");
-    shaft.torsional_damping_N_m_s_rad = values.number("torsional_damping");
+    convertBound(values, shaft);
     shaft.source_line = values.line();
     return shaft;
   }
@@ -1129,11 +1108,9 @@ class Converter {
   MagneticBearingDescription readMagnetic(const ElementValues& values,
                                           const ModelDescription& model) const {
     MagneticBearingDescription bearing;
-    bearing.name = values.text("name");
     bearing.station = attachedStation(values, model, {"station"}, "station");
     bearing.housing = housingReference(values, model);
-    bearing.stiffness_N_m = values.number("stiffness");
-    bearing.damping_N_s_m = values.number("damping");
+    convertBound(values, bearing);
     bearing.source_line = values.line();
     return bearing;
   }
@@ -1141,17 +1118,9 @@ class Converter {
   FluidFilmBearingDescription readFluidFilm(const ElementValues& values,
                                             const ModelDescription& model) const {
     FluidFilmBearingDescription bearing;
-    bearing.name = values.text("name");
     bearing.station = attachedStation(values, model, {"station"}, "station");
     bearing.housing = housingReference(values, model);
-    bearing.kxx_N_m = values.number("kxx");
-    bearing.kyy_N_m = values.number("kyy");
-    bearing.kxy_N_m = values.number("kxy");
-    bearing.kyx_N_m = values.number("kyx");
-    bearing.cxx_N_s_m = values.number("cxx");
-    bearing.cyy_N_s_m = values.number("cyy");
-    bearing.cxy_N_s_m = values.number("cxy");
-    bearing.cyx_N_s_m = values.number("cyx");
+    convertBound(values, bearing);
     bearing.source_line = values.line();
     return bearing;
   }
@@ -1159,7 +1128,6 @@ class Converter {
   RingContactDescription readRingContact(const ElementValues& values,
                                          const ModelDescription& model) const {
     RingContactDescription contact;
-    contact.name = values.text("name");
     contact.station = attachedStation(values, model, {"station"}, "station");
     if (values.has("race")) contact.race = reference(values, "race", {"race"}, "race");
     contact.housing = housingReference(values, model);
@@ -1168,13 +1136,9 @@ class Converter {
                                         contact.race + "'; expected housing only for a ring fixed "
                                         "in a housing (no race): a race is carried by its "
                                         "<race_support>'s housing");
-    contact.radial_clearance_m = values.number("clearance");
-    contact.contact_stiffness = values.number("stiffness");
-    contact.contact_damping_N_s_m = values.number("damping");
-    contact.hunt_crossley_damping_s_m = values.number("hunt_crossley_damping");
+    convertBound(values, contact);
 
-    const std::string law = values.choice("law");
-    contact.normal_law = fromKeyword(law, kNormalForceLaws);
+    const std::string law = keyword(contact.normal_law);
     if (values.has("exponent")) {
       const Quantity exponent = values.quantity("exponent");
       if (law == "linear" && exponent.value_si != 1.0)
@@ -1196,7 +1160,6 @@ class Converter {
                              values.quantity("hunt_crossley_damping").as_written + " but law is " +
                              law + "; expected it only with law=\"hunt-crossley\"");
 
-    contact.friction_law = fromKeyword(values.choice("friction"), kFrictionLaws);
     if (contact.friction_law != FrictionLaw::None) {
       for (const char* coefficient : {"static_friction", "kinetic_friction"})
         if (!values.has(coefficient))
@@ -1217,10 +1180,6 @@ class Converter {
                          "attribute 'kinetic_friction' is " + values.quantity("kinetic_friction").as_written +
                              ", greater than static_friction " + trim(values.text("static_friction")) +
                              "; expected kinetic friction <= static friction");
-    contact.stick_stiffness_N_m = values.number("stick_stiffness");
-    contact.stick_damping_N_s_m = values.number("stick_damping");
-    contact.slip_transition_time_s = values.number("slip_transition_time");
-    contact.stribeck_velocity_m_s = values.number("stribeck_velocity");
     contact.source_line = values.line();
     return contact;
   }
@@ -1228,13 +1187,9 @@ class Converter {
   RaceSupportDescription readRaceSupport(const ElementValues& values,
                                          const ModelDescription& model) const {
     RaceSupportDescription support;
-    support.name = values.text("name");
     support.race = reference(values, "race", {"race"}, "race");
     support.housing = housingReference(values, model);
-    support.stiffness_N_m = values.number("stiffness");
-    support.damping_N_s_m = values.number("damping");
-    support.torsional_damping_N_m_s_rad = values.number("torsional_damping");
-    support.drag_coefficient = values.number("drag_coefficient");
+    convertBound(values, support);
     if (values.has("drag_radius")) {
       support.drag_radius_m = values.number("drag_radius");
     } else {
@@ -1255,10 +1210,14 @@ class Converter {
   }
 
   FailureEvent readFailure(const ElementValues& values) const {
-    static const std::vector<std::string> force_elements = {
-        "magnetic_bearing", "fluid_film_bearing", "shaft", "race_support", "ring_contact", "mount"};
+    static const std::vector<std::string> force_elements = [] {
+      std::vector<std::string> tags;
+      for (const auto& element : modelSchema())
+        if (element.can_fail) tags.push_back(element.name);
+      return tags;
+    }();
     FailureEvent failure;
-    failure.time_s = values.number("time");
+    convertBound(values, failure);
     failure.elements = values.names("elements");
     for (const auto& name : failure.elements) reference(values, "elements", force_elements, "force element", name);
     failure.source_line = values.line();
@@ -1268,27 +1227,20 @@ class Converter {
   StatePerturbation readPerturbation(const ElementValues& values,
                                      const ModelDescription& model) const {
     StatePerturbation perturbation;
-    perturbation.time_s = values.number("time");
+    convertBound(values, perturbation);
     perturbation.body = attachedStation(values, model, {"station", "race"}, "station or race");
-    perturbation.dx_m = values.number("dx");
-    perturbation.dy_m = values.number("dy");
     perturbation.source_line = values.line();
     return perturbation;
   }
 
   static SimulationSettings readSimulation(const ElementValues& values) {
     SimulationSettings simulation;
-    simulation.end_time_s = values.number("end_time");
-    simulation.output_interval_s = values.number("output_interval");
+    convertBound(values, simulation);
     if (simulation.output_interval_s > simulation.end_time_s)
       throw values.error("output_interval",
                          "attribute 'output_interval' is " + values.quantity("output_interval").as_written +
                              ", longer than end_time " + values.quantity("end_time").as_written +
                              "; expected output_interval <= end_time");
-    const std::string integrator = values.choice("integrator");
-    simulation.integrator = fromKeyword(integrator, kIntegratorKinds);
-    simulation.accuracy = values.number("accuracy");
-    simulation.fixed_step_s = values.number("step");
     // A fixed step may be longer than the output interval: the engines
     // interpolate the samples within the steps.
     simulation.source_line = values.line();

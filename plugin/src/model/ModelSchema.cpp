@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <initializer_list>
 #include <map>
+#include <utility>
 #include <sstream>
 
 #include "rotordrop/model/ModelDescription.h"
@@ -97,6 +99,98 @@ AttributeSchema ranged(AttributeSchema attribute, const ValueRange& range,
   return attribute;
 }
 
+// Bindings of attributes to the description members they fill.
+
+/// A number in the shortest form that reads back to it.
+std::string formatQuantityValue(double value) {
+  return formatQuantity(value, QuantityKind::Dimensionless);
+}
+
+template <class Description>
+AttributeSchema bound(AttributeSchema attribute, double Description::*member) {
+  attribute.binding.owner = typeid(Description);
+  attribute.binding.struct_default = [member] { return formatQuantityValue(Description{}.*member); };
+  attribute.binding.set_number = [member](void* d, double value) {
+    static_cast<Description*>(d)->*member = value;
+  };
+  attribute.binding.get_number = [member](const void* d) {
+    return static_cast<const Description*>(d)->*member;
+  };
+  return attribute;
+}
+
+template <class Description>
+AttributeSchema bound(AttributeSchema attribute, std::string Description::*member) {
+  attribute.binding.owner = typeid(Description);
+  attribute.binding.struct_default = [member] { return Description{}.*member; };
+  attribute.binding.set_word = [member](void* d, const std::string& word) {
+    static_cast<Description*>(d)->*member = word;
+  };
+  attribute.binding.get_word = [member](const void* d) {
+    return static_cast<const Description*>(d)->*member;
+  };
+  return attribute;
+}
+
+/// A choice attribute bound to an enum member; its words are the keywords
+/// of the values, the first the default.
+template <class Description, class Enum, std::size_t N>
+AttributeSchema bound(AttributeSchema attribute, Enum Description::*member, const Enum (&values)[N]) {
+  attribute.binding.owner = typeid(Description);
+  attribute.binding.struct_default = [member] { return std::string(keyword(Description{}.*member)); };
+  const Enum* first = values;
+  attribute.binding.set_word = [member, first](void* d, const std::string& word) {
+    for (std::size_t i = 0; i < N; ++i)
+      if (word == keyword(first[i])) {
+        static_cast<Description*>(d)->*member = first[i];
+        return;
+      }
+    throw std::logic_error("schema choice '" + word + "' has no value in ModelDescription.h");
+  };
+  attribute.binding.get_word = [member](const void* d) {
+    return std::string(keyword(static_cast<const Description*>(d)->*member));
+  };
+  return attribute;
+}
+
+/// A choice of two words bound to a bool member (true: the first word).
+template <class Description>
+AttributeSchema bound(AttributeSchema attribute, bool Description::*member) {
+  attribute.binding.owner = typeid(Description);
+  attribute.binding.struct_default = [member, attribute_choices = attribute.choices] {
+    return Description{}.*member ? attribute_choices.at(0) : attribute_choices.at(1);
+  };
+  const std::string yes = attribute.choices.at(0), no = attribute.choices.at(1);
+  attribute.binding.set_word = [member, yes](void* d, const std::string& word) {
+    static_cast<Description*>(d)->*member = word == yes;
+  };
+  attribute.binding.get_word = [member, yes, no](const void* d) {
+    return static_cast<const Description*>(d)->*member ? yes : no;
+  };
+  return attribute;
+}
+
+/// A numeric attribute bound to one entry of an array member.
+template <class Description, std::size_t N>
+AttributeSchema bound(AttributeSchema attribute, double (Description::*member)[N], std::size_t index) {
+  attribute.binding.owner = typeid(Description);
+  attribute.binding.struct_default = [member, index] {
+    return formatQuantityValue((Description{}.*member)[index]);
+  };
+  attribute.binding.set_number = [member, index](void* d, double value) {
+    (static_cast<Description*>(d)->*member)[index] = value;
+  };
+  attribute.binding.get_number = [member, index](const void* d) {
+    return (static_cast<const Description*>(d)->*member)[index];
+  };
+  return attribute;
+}
+
+template <class Description>
+AttributeSchema nameOf() {
+  return bound(nameAttribute(), &Description::name);
+}
+
 // Where an element acts on the rotor: a lumped <station> (the paper's form),
 // or an axial position on a flexible <rotor>, where the reader puts a mesh
 // node. Exactly one of the two forms; the reader checks it.
@@ -121,6 +215,18 @@ ElementSchema attachable(ElementSchema element, const std::string& attribute) {
   const auto next = attributes.erase(at);
   const std::vector<AttributeSchema> forms = attachment(attribute, doc);
   attributes.insert(next, forms.begin(), forms.end());
+  element.attachment_attribute = attribute;
+  return element;
+}
+
+ElementSchema lumpedRotorPart(ElementSchema element) {
+  element.lumped_rotor_part = true;
+  return element;
+}
+
+/// A force element, which a <failure> may switch off.
+ElementSchema failing(ElementSchema element) {
+  element.can_fail = true;
   return element;
 }
 
@@ -161,93 +267,123 @@ std::vector<ElementSchema> buildSchema() {
                     "overrides one attribute of an element defined anywhere in the model"});
 
   schema.push_back({"gravity", false, true,
-                    {optional("x", K::Acceleration, "9.81",
-                              "x component; x is vertical, downward, in the paper's rig"),
-                     optional("y", K::Acceleration, "0", "y component")},
+                    {bound(optional("x", K::Acceleration, "9.81",
+                                    "x component; x is vertical, downward, in the paper's rig"),
+                           &ModelDescription::gravity_m_s2, 0),
+                     bound(optional("y", K::Acceleration, "0", "y component"),
+                           &ModelDescription::gravity_m_s2, 1)},
                     "uniform gravity in the x-y plane"});
 
   // A massless or inertia-less free body makes the mass matrix singular.
-  schema.push_back(
+  schema.push_back(lumpedRotorPart(
       {"station", true, false,
-       {nameAttribute(), ranged(required("mass", K::Mass, "lumped mass"), kPositive),
-        ranged(required("polar_inertia", K::PolarInertia,
-                        "polar moment of inertia about the centre of mass"),
-               kPositive),
-        ranged(optional("unbalance", K::Length, "0", "eccentricity e_u of the centre of mass"),
-               kNonNegative, "an unbalance eccentricity"),
-        ranged(required("shaft_radius", K::Length, "radius of the shaft surface that touches rings"),
-               kPositive, "a shaft radius"),
-        optional("spin", K::AngularSpeed, "0", "initial spin about +z")},
-       "rigid rotor station (lumped shaft mass) with x, y and spin"});
+       {nameOf<StationDescription>(),
+        bound(ranged(required("mass", K::Mass, "lumped mass"), kPositive), &StationDescription::mass_kg),
+        bound(ranged(required("polar_inertia", K::PolarInertia,
+                              "polar moment of inertia about the centre of mass"),
+                     kPositive),
+              &StationDescription::polar_inertia_kg_m2),
+        bound(ranged(optional("unbalance", K::Length, "0", "eccentricity e_u of the centre of mass"),
+                     kNonNegative, "an unbalance eccentricity"),
+              &StationDescription::unbalance_eccentricity_m),
+        bound(ranged(required("shaft_radius", K::Length,
+                              "radius of the shaft surface that touches rings"),
+                     kPositive, "a shaft radius"),
+              &StationDescription::shaft_radius_m),
+        bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
+              &StationDescription::initial_spin_rad_s)},
+       "rigid rotor station (lumped shaft mass) with x, y and spin"}));
 
   schema.push_back({"race", true, false,
-                    {nameAttribute(), ranged(required("mass", K::Mass, "mass"), kPositive),
-                     ranged(required("polar_inertia", K::PolarInertia, "polar moment of inertia"),
-                            kPositive),
-                     optional("spin", K::AngularSpeed, "0", "initial spin about +z")},
+                    {nameOf<RaceDescription>(),
+                     bound(ranged(required("mass", K::Mass, "mass"), kPositive),
+                           &RaceDescription::mass_kg),
+                     bound(ranged(required("polar_inertia", K::PolarInertia, "polar moment of inertia"),
+                                  kPositive),
+                           &RaceDescription::polar_inertia_kg_m2),
+                     bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
+                           &RaceDescription::initial_spin_rad_s)},
                     "auxiliary-bearing inner race: a free body with x, y and spin"});
 
-  schema.push_back(
+  schema.push_back(lumpedRotorPart(failing(
       {"shaft", true, false,
-       {nameAttribute(),
+       {nameOf<ShaftCouplingDescription>(),
         required("stations", K::NameList, "ordered station names, at least two, no repeats"),
-        ranged(required("bending_stiffness", K::Stiffness, "Ks"), kNonNegative),
-        ranged(optional("bending_damping", K::Damping, "0", "Cs"), kNonNegative),
-        ranged(required("torsional_stiffness", K::TorsionalStiffness, "Ks_theta"), kNonNegative),
-        ranged(optional("torsional_damping", K::TorsionalDamping, "0", "Cs_theta"), kNonNegative)},
-       "elastic shaft coupling a chain of stations (bending and torsion)"});
+        bound(ranged(required("bending_stiffness", K::Stiffness, "Ks"), kNonNegative),
+              &ShaftCouplingDescription::bending_stiffness_N_m),
+        bound(ranged(optional("bending_damping", K::Damping, "0", "Cs"), kNonNegative),
+              &ShaftCouplingDescription::bending_damping_N_s_m),
+        bound(ranged(required("torsional_stiffness", K::TorsionalStiffness, "Ks_theta"), kNonNegative),
+              &ShaftCouplingDescription::torsional_stiffness_N_m_rad),
+        bound(ranged(optional("torsional_damping", K::TorsionalDamping, "0", "Cs_theta"), kNonNegative),
+              &ShaftCouplingDescription::torsional_damping_N_m_s_rad)},
+       "elastic shaft coupling a chain of stations (bending and torsion)"})));
 
   // The flexible rotor. Its mesh nodes become stations (ModelDescription.h).
   schema.push_back(
       {"material", true, false,
-       {nameAttribute(),
-        ranged(required("youngs_modulus", K::Modulus, "Young's modulus E"), kPositive,
-               "a Young's modulus"),
+       {nameOf<MaterialDescription>(),
+        bound(ranged(required("youngs_modulus", K::Modulus, "Young's modulus E"), kPositive,
+                     "a Young's modulus"),
+              &MaterialDescription::youngs_modulus_Pa),
         ranged(derived("shear_modulus", K::Modulus, "E / (2 (1 + poisson_ratio))",
                        "shear modulus G, > E / 3; give it or poisson_ratio, not both"),
                kPositive, "a shear modulus"),
         ranged(derived("poisson_ratio", K::Dimensionless, "E / (2 G) - 1",
                        "Poisson's ratio nu; give it or shear_modulus, not both"),
                kPoissonRatio, "a Poisson's ratio"),
-        ranged(required("density", K::Density, "density rho"), kPositive),
-        ranged(optional("stiffness_damping", K::Time, "0",
-                        "stiffness-proportional (Kelvin-Voigt) damping: the beam's damping "
-                        "matrix is this times its stiffness matrix"),
-               kNonNegative, "a stiffness-proportional damping")},
+        bound(ranged(required("density", K::Density, "density rho"), kPositive),
+              &MaterialDescription::density_kg_m3),
+        bound(ranged(optional("stiffness_damping", K::Time, "0",
+                              "stiffness-proportional (Kelvin-Voigt) damping: the beam's damping "
+                              "matrix is this times its stiffness matrix"),
+                     kNonNegative, "a stiffness-proportional damping"),
+              &MaterialDescription::stiffness_damping_s)},
        "isotropic linear-elastic material of shaft sections and disks"});
 
   schema.push_back(
       {"rotor", true, false,
-       {nameAttribute(), optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
-        ranged(optional("max_element_length", K::Length, "0",
-                        "no beam element is longer than this; 0: no limit"),
-               kNonNegative, "a maximum element length"),
-        choice("mass", keywords(kMassDiscretisations),
-               "shaft inertia in the direct engine: lumped at the nodes (as in Simbody) or "
-               "consistent element matrices"),
-        choice("start", {kStartAtEquilibriumKeyword, kStartCentredKeyword},
-               "initial state: static equilibrium under gravity with every bearing working, or "
-               "every node on the housing centre line"),
-        choice("reduction", keywords(kRotorReductions),
-               "shaft elasticity in the direct engine: every node's coordinates, or modal "
-               "reduction (free-free modes below modes_below plus static correction modes at "
-               "the nodes where elements attach); Simbody always solves the full mesh"),
-        ranged(optional("modes_below", K::AngularSpeed, "0",
-                        "modal reduction: keep the free-free modes below this frequency; 0: the "
-                        "fastest contact's frequency"),
-               kNonNegative, "a cut-off frequency")},
+       {nameOf<RotorDescription>(),
+        bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
+              &RotorDescription::initial_spin_rad_s),
+        bound(ranged(optional("max_element_length", K::Length, "0",
+                              "no beam element is longer than this; 0: no limit"),
+                     kNonNegative, "a maximum element length"),
+              &RotorDescription::max_element_length_m),
+        bound(choice("mass", keywords(kMassDiscretisations),
+                     "shaft inertia in the direct engine: lumped at the nodes (as in Simbody) or "
+                     "consistent element matrices"),
+              &RotorDescription::mass, kMassDiscretisations),
+        bound(choice("start", {kStartAtEquilibriumKeyword, kStartCentredKeyword},
+                     "initial state: static equilibrium under gravity with every bearing working, "
+                     "or every node on the housing centre line"),
+              &RotorDescription::start_at_equilibrium),
+        bound(choice("reduction", keywords(kRotorReductions),
+                     "shaft elasticity in the direct engine: every node's coordinates, or modal "
+                     "reduction (free-free modes below modes_below plus static correction modes "
+                     "at the nodes where elements attach); Simbody always solves the full mesh"),
+              &RotorDescription::reduction, kRotorReductions),
+        bound(ranged(optional("modes_below", K::AngularSpeed, "0",
+                              "modal reduction: keep the free-free modes below this frequency; 0: "
+                              "the fastest contact's frequency"),
+                     kNonNegative, "a cut-off frequency"),
+              &RotorDescription::modes_below_rad_s)},
        "flexible 3-D rotor along +z from z = 0, made of <section>s and <disk>s; at most one, "
        "and not together with <station>s or <shaft>s"});
 
   schema.push_back(
       {"section", true, false,
-       {derived("name", K::Name, "absent", "optional unique name, for messages and <set>"),
+       {bound(derived("name", K::Name, "absent", "optional unique name, for messages and <set>"),
+              &ShaftSectionDescription::name),
         required("rotor", K::Reference, "rotor the section is part of"),
-        ranged(required("length", K::Length, "axial length"), kPositive, "a section length"),
-        ranged(required("outer_diameter", K::Length, "outer diameter"), kPositive,
-               "an outer diameter"),
-        ranged(optional("inner_diameter", K::Length, "0", "bore, < outer_diameter; 0: solid"),
-               kNonNegative, "an inner diameter"),
+        bound(ranged(required("length", K::Length, "axial length"), kPositive, "a section length"),
+              &ShaftSectionDescription::length_m),
+        bound(ranged(required("outer_diameter", K::Length, "outer diameter"), kPositive,
+                     "an outer diameter"),
+              &ShaftSectionDescription::outer_diameter_m),
+        bound(ranged(optional("inner_diameter", K::Length, "0", "bore, < outer_diameter; 0: solid"),
+                     kNonNegative, "an inner diameter"),
+              &ShaftSectionDescription::inner_diameter_m),
         required("material", K::Reference, "material of the section"),
         ranged(optional("elements", K::Dimensionless, "1",
                         "at least this many beam elements (a whole number)"),
@@ -259,10 +395,11 @@ std::vector<ElementSchema> buildSchema() {
   // form (docs/model-format.md, Flexible rotors).
   schema.push_back(
       {"disk", true, false,
-       {nameAttribute(), required("rotor", K::Reference, "rotor the disk is on"),
-        ranged(required("position", K::Length,
-                        "axial position of its centre of mass, from the rotor's z = 0 end"),
-               kNonNegative, "an axial position"),
+       {nameOf<DiskDescription>(), required("rotor", K::Reference, "rotor the disk is on"),
+        bound(ranged(required("position", K::Length,
+                              "axial position of its centre of mass, from the rotor's z = 0 end"),
+                     kNonNegative, "an axial position"),
+              &DiskDescription::position_m),
         ranged(derived("mass", K::Mass, "rho pi (do^2 - di^2) w / 4 from the geometry", "mass m"),
                kPositive),
         ranged(derived("polar_inertia", K::PolarInertia, "m (do^2 + di^2) / 8 from the geometry",
@@ -284,53 +421,69 @@ std::vector<ElementSchema> buildSchema() {
                kNonNegative, "an inner diameter"),
         derived("material", K::Reference, "required with width",
                 "material whose density gives the mass (geometry form)"),
-        ranged(optional("unbalance", K::Unbalance, "0", "unbalance m e"), kNonNegative),
-        optional("unbalance_phase", K::Angle, "0",
-                 "angle of the unbalance from the node's body x axis at zero spin angle")},
+        bound(ranged(optional("unbalance", K::Unbalance, "0", "unbalance m e"), kNonNegative),
+              &DiskDescription::unbalance_kg_m),
+        bound(optional("unbalance_phase", K::Angle, "0",
+                       "angle of the unbalance from the node's body x axis at zero spin angle"),
+              &DiskDescription::unbalance_phase_rad)},
        "rigid disk on a rotor: its mass and inertias, or its geometry and material"});
 
   // The AMB is its closed-loop equivalent spring-damper, so its stiffness is
   // not the negative open-loop stiffness of the magnet.
-  schema.push_back(attachable({"magnetic_bearing", true, false,
-                    {nameAttribute(), required("station", K::Reference, "supported station"),
-                     ranged(required("stiffness", K::Stiffness, "Km"), kNonNegative),
-                     ranged(optional("damping", K::Damping, "0", "Cm"), kNonNegative),
+  schema.push_back(failing(attachable({"magnetic_bearing", true, false,
+                    {nameOf<MagneticBearingDescription>(),
+                     required("station", K::Reference, "supported station"),
+                     bound(ranged(required("stiffness", K::Stiffness, "Km"), kNonNegative),
+                           &MagneticBearingDescription::stiffness_N_m),
+                     bound(ranged(optional("damping", K::Damping, "0", "Cm"), kNonNegative),
+                           &MagneticBearingDescription::damping_N_s_m),
                      housingAttribute("the stator")},
                     "active magnetic bearing: isotropic spring-damper to the housing"},
-                              "station"));
+                              "station")));
 
   {
     // Only the direct terms must be >= 0; the cross-coupled terms of a
     // journal bearing can have either sign (Table 1 has Cyx = -210 N*s/m).
     ElementSchema fluid_film{"fluid_film_bearing", true, false,
-                             {nameAttribute(),
+                             {nameOf<FluidFilmBearingDescription>(),
                               required("station", K::Reference, "supported station")},
                              "eight-coefficient linearized fluid-film (journal) bearing"};
-    for (const char* direct : {"kxx", "kyy"})
-      fluid_film.attributes.push_back(ranged(required(direct, K::Stiffness, "direct stiffness"),
-                                             kNonNegative, "a direct stiffness"));
-    for (const char* cross : {"kxy", "kyx"})
-      fluid_film.attributes.push_back(required(cross, K::Stiffness, "cross-coupled stiffness"));
-    for (const char* direct : {"cxx", "cyy"})
-      fluid_film.attributes.push_back(ranged(required(direct, K::Damping, "direct damping"),
-                                             kNonNegative, "a direct damping coefficient"));
-    for (const char* cross : {"cxy", "cyx"})
-      fluid_film.attributes.push_back(required(cross, K::Damping, "cross-coupled damping"));
+    using F = FluidFilmBearingDescription;
+    using Pairs = std::initializer_list<std::pair<const char*, double F::*>>;
+    for (const auto& [direct, member] : Pairs{{"kxx", &F::kxx_N_m}, {"kyy", &F::kyy_N_m}})
+      fluid_film.attributes.push_back(bound(ranged(required(direct, K::Stiffness, "direct stiffness"),
+                                                   kNonNegative, "a direct stiffness"),
+                                            member));
+    for (const auto& [cross, member] : Pairs{{"kxy", &F::kxy_N_m}, {"kyx", &F::kyx_N_m}})
+      fluid_film.attributes.push_back(
+          bound(required(cross, K::Stiffness, "cross-coupled stiffness"), member));
+    for (const auto& [direct, member] : Pairs{{"cxx", &F::cxx_N_s_m}, {"cyy", &F::cyy_N_s_m}})
+      fluid_film.attributes.push_back(bound(ranged(required(direct, K::Damping, "direct damping"),
+                                                   kNonNegative, "a direct damping coefficient"),
+                                            member));
+    for (const auto& [cross, member] : Pairs{{"cxy", &F::cxy_N_s_m}, {"cyx", &F::cyx_N_s_m}})
+      fluid_film.attributes.push_back(
+          bound(required(cross, K::Damping, "cross-coupled damping"), member));
     fluid_film.attributes.push_back(housingAttribute("the bearing shell"));
-    schema.push_back(attachable(fluid_film, "station"));
+    schema.push_back(failing(attachable(fluid_film, "station")));
   }
 
-  schema.push_back(
+  schema.push_back(failing(
       {"race_support", true, false,
-       {nameAttribute(), required("race", K::Reference, "supported race"),
-        ranged(required("stiffness", K::Stiffness, "Kb"), kNonNegative),
-        ranged(optional("damping", K::Damping, "0", "Cb"), kNonNegative),
-        ranged(optional("torsional_damping", K::TorsionalDamping, "0",
-                        "Cb_theta, viscous drag on race spin"),
-               kNonNegative),
-        ranged(optional("drag_coefficient", K::Dimensionless, "0",
-                        "mu_brg of the rolling drag torque mu_brg N R on race spin (N: support load)"),
-               kRollingDragCoefficient, "a drag coefficient"),
+       {nameOf<RaceSupportDescription>(), required("race", K::Reference, "supported race"),
+        bound(ranged(required("stiffness", K::Stiffness, "Kb"), kNonNegative),
+              &RaceSupportDescription::stiffness_N_m),
+        bound(ranged(optional("damping", K::Damping, "0", "Cb"), kNonNegative),
+              &RaceSupportDescription::damping_N_s_m),
+        bound(ranged(optional("torsional_damping", K::TorsionalDamping, "0",
+                              "Cb_theta, viscous drag on race spin"),
+                     kNonNegative),
+              &RaceSupportDescription::torsional_damping_N_m_s_rad),
+        bound(ranged(optional("drag_coefficient", K::Dimensionless, "0",
+                              "mu_brg of the rolling drag torque mu_brg N R on race spin (N: "
+                              "support load)"),
+                     kRollingDragCoefficient, "a drag coefficient"),
+              &RaceSupportDescription::drag_coefficient),
         // A zero moment arm would silently cancel the drag coefficient.
         ranged(derived("drag_radius", K::Length,
                        "the ring radius (shaft radius + clearance) of the first ring_contact on "
@@ -338,50 +491,65 @@ std::vector<ElementSchema> buildSchema() {
                        "R of the drag torque; needed when drag_coefficient > 0"),
                kPositive, "a drag radius"),
         housingAttribute("the support")},
-       "support of a race in the housing (rolling elements)"});
+       "support of a race in the housing (rolling elements)"}));
 
   schema.push_back(
       {"housing", true, false,
-       {nameAttribute(), ranged(required("mass", K::Mass, "mass of the casing"), kPositive),
-        ranged(required("diametral_inertia", K::PolarInertia,
-                        "moment of inertia about a lateral axis through its centre of mass"),
-               kPositive, "a diametral moment of inertia"),
-        ranged(required("position", K::Length,
-                        "axial position of its centre of mass, in the rotor's z"),
-               kAnySign, "an axial position")},
+       {nameOf<HousingDescription>(),
+        bound(ranged(required("mass", K::Mass, "mass of the casing"), kPositive),
+              &HousingDescription::mass_kg),
+        bound(ranged(required("diametral_inertia", K::PolarInertia,
+                              "moment of inertia about a lateral axis through its centre of mass"),
+                     kPositive, "a diametral moment of inertia"),
+              &HousingDescription::diametral_inertia_kg_m2),
+        bound(ranged(required("position", K::Length,
+                              "axial position of its centre of mass, in the rotor's z"),
+                     kAnySign, "an axial position"),
+              &HousingDescription::position_m)},
        "machine casing as a rigid body (lateral x, y and tilts) on <mount>s; bearings, race "
        "supports and fixed rings that name it act on it instead of the ground"});
 
-  schema.push_back(
+  schema.push_back(failing(
       {"mount", true, false,
-       {nameAttribute(), required("housing", K::Reference, "housing it carries"),
-        ranged(required("position", K::Length, "axial position, in the rotor's z"), kAnySign,
-               "an axial position"),
-        ranged(required("stiffness", K::Stiffness, "lateral stiffness to the ground"), kPositive),
-        ranged(optional("damping", K::Damping, "0", "lateral damping to the ground"),
-               kNonNegative)},
-       "isotropic lateral spring-damper between a housing point and the ground"});
+       {nameOf<MountDescription>(), required("housing", K::Reference, "housing it carries"),
+        bound(ranged(required("position", K::Length, "axial position, in the rotor's z"), kAnySign,
+                     "an axial position"),
+              &MountDescription::position_m),
+        bound(ranged(required("stiffness", K::Stiffness, "lateral stiffness to the ground"),
+                     kPositive),
+              &MountDescription::stiffness_N_m),
+        bound(ranged(optional("damping", K::Damping, "0", "lateral damping to the ground"),
+                     kNonNegative),
+              &MountDescription::damping_N_s_m)},
+       "isotropic lateral spring-damper between a housing point and the ground"}));
 
-  schema.push_back(attachable(
+  schema.push_back(failing(attachable(
       {"ring_contact", true, false,
-       {nameAttribute(), required("station", K::Reference, "station whose shaft is inside the ring"),
+       {nameOf<RingContactDescription>(),
+        required("station", K::Reference, "station whose shaft is inside the ring"),
         derived("race", K::Reference, "absent: the ring is fixed in the housing",
                 "race that forms the ring"),
         derived("housing", K::Reference, "absent: the ground",
                 "<housing> a fixed ring (no race) is part of (flexible rotors)"),
-        ranged(required("clearance", K::Length, "radial clearance c"), kPositive,
-               "a radial clearance"),
-        ranged(required("stiffness", K::ContactStiffness, "Kc in N/m^n (SI number, no suffix)"),
-               kPositive, "a contact stiffness"),
-        ranged(optional("damping", K::Damping, "0", "Cc (laws linear and hertz)"), kNonNegative),
-        choice("law", keywords(kNormalForceLaws), "normal force law"),
+        bound(ranged(required("clearance", K::Length, "radial clearance c"), kPositive,
+                     "a radial clearance"),
+              &RingContactDescription::radial_clearance_m),
+        bound(ranged(required("stiffness", K::ContactStiffness, "Kc in N/m^n (SI number, no suffix)"),
+                     kPositive, "a contact stiffness"),
+              &RingContactDescription::contact_stiffness),
+        bound(ranged(optional("damping", K::Damping, "0", "Cc (laws linear and hertz)"), kNonNegative),
+              &RingContactDescription::contact_damping_N_s_m),
+        bound(choice("law", keywords(kNormalForceLaws), "normal force law"),
+              &RingContactDescription::normal_law, kNormalForceLaws),
         ranged(derived("exponent", K::Dimensionless, "1 for linear, 1.5 otherwise",
                        "n of Kc d^n; linear requires 1"),
                kContactExponent, "a contact exponent"),
-        ranged(optional("hunt_crossley_damping", K::InverseVelocity, "0",
-                        "alpha (law hunt-crossley only)"),
-               kNonNegative, "a Hunt-Crossley damping"),
-        choice("friction", keywords(kFrictionLaws), "tangential friction law"),
+        bound(ranged(optional("hunt_crossley_damping", K::InverseVelocity, "0",
+                              "alpha (law hunt-crossley only)"),
+                     kNonNegative, "a Hunt-Crossley damping"),
+              &RingContactDescription::hunt_crossley_damping_s_m),
+        bound(choice("friction", keywords(kFrictionLaws), "tangential friction law"),
+              &RingContactDescription::friction_law, kFrictionLaws),
         ranged(derived("static_friction", K::Dimensionless, "required unless friction is none",
                        "mu_s"),
                kFrictionCoefficient, "a friction coefficient"),
@@ -390,48 +558,63 @@ std::vector<ElementSchema> buildSchema() {
                kFrictionCoefficient, "a friction coefficient"),
         // The bristle law divides by k_t and c_t, the sliding state by tau,
         // the Stribeck law by v_st.
-        ranged(optional("stick_stiffness", K::Stiffness, "1e8", "bristle stiffness k_t (stick-slip)"),
-               kPositive),
-        ranged(optional("stick_damping", K::Damping, "3e4", "bristle damping c_t (stick-slip)"),
-               kPositive),
-        ranged(optional("slip_transition_time", K::Time, "1e-4",
-                        "time constant tau of the static-to-kinetic switch (stick-slip)"),
-               kPositive),
-        ranged(optional("stribeck_velocity", K::Velocity, "0.01", "v_st (stribeck)"), kPositive)},
+        bound(ranged(optional("stick_stiffness", K::Stiffness, "1e8",
+                              "bristle stiffness k_t (stick-slip)"),
+                     kPositive),
+              &RingContactDescription::stick_stiffness_N_m),
+        bound(ranged(optional("stick_damping", K::Damping, "3e4", "bristle damping c_t (stick-slip)"),
+                     kPositive),
+              &RingContactDescription::stick_damping_N_s_m),
+        bound(ranged(optional("slip_transition_time", K::Time, "1e-4",
+                              "time constant tau of the static-to-kinetic switch (stick-slip)"),
+                     kPositive),
+              &RingContactDescription::slip_transition_time_s),
+        bound(ranged(optional("stribeck_velocity", K::Velocity, "0.01", "v_st (stribeck)"), kPositive),
+              &RingContactDescription::stribeck_velocity_m_s)},
        "compliant contact of a station's shaft inside a ring"},
-      "station"));
+      "station")));
 
   schema.push_back({"failure", false, false,
-                    {ranged(required("time", K::Time, "failure time"), kNonNegative, "a failure time"),
+                    {bound(ranged(required("time", K::Time, "failure time"), kNonNegative,
+                                  "a failure time"),
+                           &FailureEvent::time_s),
                      required("elements", K::NameList,
                               "force elements that stop producing force at that time")},
                     "scheduled loss of force elements (the drop)"});
 
   schema.push_back(attachable({"perturbation", false, false,
-                    {ranged(required("time", K::Time, "time of the displacement"), kNonNegative,
-                            "a perturbation time"),
+                    {bound(ranged(required("time", K::Time, "time of the displacement"),
+                                  kNonNegative, "a perturbation time"),
+                           &StatePerturbation::time_s),
                      required("body", K::Reference, "station or race moved"),
-                     optional("dx", K::Length, "0", "displacement along x"),
-                     optional("dy", K::Length, "0", "displacement along y")},
+                     bound(optional("dx", K::Length, "0", "displacement along x"),
+                           &StatePerturbation::dx_m),
+                     bound(optional("dy", K::Length, "0", "displacement along y"),
+                           &StatePerturbation::dy_m)},
                     "moves a body's centre at a time without changing its velocity"},
                               "body"));
 
   schema.push_back(
       {"simulation", false, true,
-       {ranged(optional("end_time", K::Time, "0.3", "end of the simulation"), kPositive,
-               "an end time"),
-        ranged(optional("output_interval", K::Time, "1e-4",
-                        "reporting interval, <= end_time; (end_time / output_interval + 1) "
-                        "samples must fit the output limits"),
-               kPositive, "an output interval"),
-        choice("integrator", keywords(kIntegratorKinds), "time integrator"),
-        ranged(optional("accuracy", K::Dimensionless, "1e-6",
-                        "relative accuracy of the adaptive integrators"),
-               kRelativeAccuracy, "an accuracy"),
-        ranged(optional("step", K::Time, "1e-5",
-                        "step of the fixed-step integrators (rk3, rk-merson-fixed, rk4); "
-                        "output samples are interpolated within the steps"),
-               kPositive, "a step")},
+       {bound(ranged(optional("end_time", K::Time, "0.3", "end of the simulation"), kPositive,
+                     "an end time"),
+              &SimulationSettings::end_time_s),
+        bound(ranged(optional("output_interval", K::Time, "1e-4",
+                              "reporting interval, <= end_time; (end_time / output_interval + 1) "
+                              "samples must fit the output limits"),
+                     kPositive, "an output interval"),
+              &SimulationSettings::output_interval_s),
+        bound(choice("integrator", keywords(kIntegratorKinds), "time integrator"),
+              &SimulationSettings::integrator, kIntegratorKinds),
+        bound(ranged(optional("accuracy", K::Dimensionless, "1e-6",
+                              "relative accuracy of the adaptive integrators"),
+                     kRelativeAccuracy, "an accuracy"),
+              &SimulationSettings::accuracy),
+        bound(ranged(optional("step", K::Time, "1e-5",
+                              "step of the fixed-step integrators (rk3, rk-merson-fixed, rk4); "
+                              "output samples are interpolated within the steps"),
+                     kPositive, "a step"),
+              &SimulationSettings::fixed_step_s)},
        "integration settings"});
 
   return schema;

@@ -125,6 +125,21 @@ std::string allowedUnitsText(QuantityKind kind) {
   return text;
 }
 
+std::string formatQuantity(double value_si, QuantityKind kind) {
+  const QuantityDimension& dimension = quantityDimension(kind);
+  if (!std::isfinite(value_si))
+    throw std::invalid_argument("formatQuantity: " + dimension.phrase + " is not finite");
+  // to_chars without a precision writes the shortest text from_chars reads
+  // back to the same double, so a written model reads back bit for bit.
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value_si);
+  if (error != std::errc()) throw std::logic_error("formatQuantity: to_chars failed");
+  const std::string number(buffer, end);
+  // Only the SI suffix (the first of the list) has the factor 1.
+  if (dimension.units.empty()) return number;
+  return number + " " + dimension.units.front().suffix;
+}
+
 Quantity parseQuantity(const std::string& raw_text, QuantityKind kind) {
   const QuantityDimension& dimension = quantityDimension(kind);
   const std::string text = trim(raw_text);

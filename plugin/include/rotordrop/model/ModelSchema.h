@@ -6,7 +6,11 @@
 // it, so the parser, the documentation and the XSD cannot drift apart.
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <typeindex>
+#include <typeinfo>
+#include <utility>
 #include <vector>
 
 #include "rotordrop/model/Quantity.h"
@@ -60,6 +64,30 @@ struct ValueRange {
   bool unbounded() const { return lower_kind == Bound::None && upper_kind == Bound::None; }
 };
 
+/// The member of a description struct (ModelDescription.h,
+/// RotorDescription.h) that an attribute fills: the reader converts the
+/// attribute's value into it and the writer writes it from there, so that an
+/// attribute's name, kind, default, range and field are written once, in its
+/// declaration. Unbound (owner void) are the attributes the reader converts
+/// by hand: references it checks, one of two alternative forms, values
+/// derived from others.
+struct AttributeBinding {
+  std::type_index owner = typeid(void);
+  /// Numeric kinds: the member's value in SI.
+  std::function<void(void* description, double value_si)> set_number;
+  std::function<double(const void* description)> get_number;
+  /// Names, text and choices: the word as written in the file.
+  std::function<void(void* description, const std::string& word)> set_word;
+  std::function<std::string(const void* description)> get_word;
+  /// The member's value in a default-constructed description, as the
+  /// attribute would be written (SI for numbers): the struct's own default,
+  /// which code that builds descriptions without XML gets, and which a test
+  /// holds equal to the declared default.
+  std::function<std::string()> struct_default;
+
+  bool bound() const { return owner != std::type_index(typeid(void)); }
+};
+
 struct AttributeSchema {
   std::string name;
   QuantityKind kind;
@@ -82,9 +110,19 @@ struct AttributeSchema {
   /// XSD does not declare them because XML Schema provides them itself.
   bool xml_markup = false;
   std::string doc;
+  AttributeBinding binding;
 };
 
 struct ElementSchema {
+  ElementSchema() = default;
+  ElementSchema(std::string name_, bool named_, bool singleton_,
+                std::vector<AttributeSchema> attributes_, std::string doc_)
+      : name(std::move(name_)),
+        named(named_),
+        singleton(singleton_),
+        attributes(std::move(attributes_)),
+        doc(std::move(doc_)) {}
+
   std::string name;
   /// Whether the element carries a unique "name" attribute others refer to.
   bool named = false;
@@ -93,7 +131,18 @@ struct ElementSchema {
   bool singleton = false;
   std::vector<AttributeSchema> attributes;
   std::string doc;
+  /// For an element that acts on the rotor and may do so either on a lumped
+  /// body it names or at an axial position of a flexible rotor (rotor= with
+  /// position=): the attribute that names the body ("station", "body");
+  /// empty for other elements. The reader puts a mesh node at each position.
+  std::string attachment_attribute;
+  /// Whether the element produces force and so may be named by a <failure>.
+  bool can_fail = false;
+  /// Whether the element belongs to the paper's lumped rotor (<station>,
+  /// <shaft>), which a model with a flexible <rotor> cannot have.
+  bool lumped_rotor_part = false;
 
+  bool attachable() const { return !attachment_attribute.empty(); }
   const AttributeSchema* attribute(const std::string& attribute_name) const;
 };
 

@@ -84,6 +84,12 @@ struct Quantity {
 /// ("1e303 N/um", "1e-320"); zero is accepted.
 Quantity parseQuantity(const std::string& text, QuantityKind kind);
 
+/// The inverse of parseQuantity for a value in SI: the shortest number that
+/// reads back to exactly value_si, followed by the SI unit of the kind
+/// ("0.00025 m", "1.5e-05 s", "0.3" for dimensionless kinds and contact
+/// stiffnesses). What the model writer puts in every numeric attribute.
+std::string formatQuantity(double value_si, QuantityKind kind);
+
 /// "m, mm, um, µm": the accepted suffixes of a numeric kind, for messages.
 std::string allowedUnitsText(QuantityKind kind);
 

@@ -1,0 +1,327 @@
+// The model writer: the inverse of the reader's conversion pass. Each element
+// is written through its declaration in the schema table (ModelSchema.cpp):
+// the attributes bound to description members are written from them
+// generically, as the reader converts them; the rest (references, the
+// attachment to a rotor position, derived values) by hand here. Every
+// attribute must be declared, its kind gives the SI unit written, a choice
+// must be one of its words, and the attributes come out in the table's
+// order, so the file reads like the documentation.
+
+#include "rotordrop/model/ModelWriter.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <typeindex>
+#include <typeinfo>
+
+#include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/model/Quantity.h"
+
+namespace rotordrop {
+namespace {
+
+std::string xmlAttributeEscape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      // A literal newline or tab in an attribute would be normalised to a
+      // space by an XML parser; a character reference survives.
+      case '\n': escaped += "&#10;"; break;
+      case '\r': escaped += "&#13;"; break;
+      case '\t': escaped += "&#9;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+/// "--" ends an XML comment early.
+std::string commentSafe(std::string text) {
+  for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at))
+    text.replace(at, 2, "- -");
+  return text;
+}
+
+/// One element's attributes, checked against its declaration.
+class ElementWriter {
+ public:
+  explicit ElementWriter(const std::string& tag) : schema_(findElementSchema(tag)) {
+    if (!schema_) throw std::logic_error("model writer: the schema has no element <" + tag + ">");
+  }
+
+  ElementWriter& number(const std::string& name, double value_si) {
+    const AttributeSchema& attribute = declared(name);
+    if (!isNumericKind(attribute.kind))
+      throw std::logic_error("model writer: <" + schema_->name + "> attribute '" + name +
+                             "' is not numeric in the schema");
+    try {
+      values_[name] = formatQuantity(value_si, attribute.kind);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument("model writer: <" + schema_->name + "> attribute '" + name +
+                                  "' is not a finite number");
+    }
+    return *this;
+  }
+
+  ElementWriter& text(const std::string& name, const std::string& value) {
+    const AttributeSchema& attribute = declared(name);
+    if (isNumericKind(attribute.kind))
+      throw std::logic_error("model writer: <" + schema_->name + "> attribute '" + name +
+                             "' is numeric in the schema");
+    if (attribute.kind == QuantityKind::Choice &&
+        std::find(attribute.choices.begin(), attribute.choices.end(), value) == attribute.choices.end())
+      throw std::logic_error("model writer: '" + value + "' is not a choice of <" + schema_->name +
+                             "> attribute '" + name + "'");
+    values_[name] = value;
+    return *this;
+  }
+
+  /// An optional attribute whose absence means something (no housing: the
+  /// ground): written only when the value is not empty.
+  ElementWriter& textIfGiven(const std::string& name, const std::string& value) {
+    declared(name);
+    if (!value.empty()) text(name, value);
+    return *this;
+  }
+
+  /// Every attribute bound to a member of Description (ModelSchema.h),
+  /// from that member: the writer's part of the declarations.
+  template <class Description>
+  ElementWriter& bound(const Description& description) {
+    for (const auto& attribute : schema_->attributes) {
+      const AttributeBinding& binding = attribute.binding;
+      if (!binding.bound()) continue;
+      if (binding.owner != std::type_index(typeid(Description)))
+        throw std::logic_error("model writer: <" + schema_->name + "> attribute '" + attribute.name +
+                               "' is bound to another description");
+      if (isNumericKind(attribute.kind)) {
+        number(attribute.name, binding.get_number(&description));
+      } else {
+        const std::string word = binding.get_word(&description);
+        // An optional word without a default (a section's name) is absent when empty.
+        if (attribute.required || !attribute.default_value.empty()) text(attribute.name, word);
+        else textIfGiven(attribute.name, word);
+      }
+    }
+    return *this;
+  }
+
+  ElementWriter& names(const std::string& name, const std::vector<std::string>& list) {
+    std::string joined;
+    for (const auto& item : list) joined += (joined.empty() ? "" : " ") + item;
+    return text(name, joined);
+  }
+
+  void writeTo(std::ostream& out, const std::string& indent) const {
+    out << indent << "<" << schema_->name;
+    for (const auto& attribute : schema_->attributes) {
+      const auto value = values_.find(attribute.name);
+      if (value != values_.end())
+        out << " " << attribute.name << "=\"" << xmlAttributeEscape(value->second) << "\"";
+    }
+    out << "/>\n";
+  }
+
+ private:
+  const AttributeSchema& declared(const std::string& name) const {
+    const AttributeSchema* attribute = schema_->attribute(name);
+    if (!attribute)
+      throw std::logic_error("model writer: <" + schema_->name + "> has no attribute '" + name +
+                             "' in the schema");
+    return *attribute;
+  }
+
+  const ElementSchema* schema_;
+  std::map<std::string, std::string> values_;
+};
+
+class ModelXmlWriter {
+ public:
+  ModelXmlWriter(const ModelDescription& model, std::ostream& out) : model_(model), out_(out) {}
+
+  void write() {
+    out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    out_ << "<!-- Written by rotordrop from "
+         << commentSafe(model_.source_file.empty() ? "a model description" : model_.source_file)
+         << ":\n     the resolved model, includes and sets applied, every attribute written\n"
+            "     (defaults too) in SI units.";
+    if (model_.hasFlexibleRotor())
+      out_ << " The flexible rotor is written as materials,\n"
+              "     sections and disks; the reader derives its mesh ("
+           << (model_.rotor_meshes.empty() ? 0 : model_.rotor_meshes.front().nodes.size())
+           << " nodes) again from\n"
+              "     them and the positions of the elements on it.";
+    out_ << " -->\n";
+    ElementWriter root("rotordrop");
+    root.text("format", std::to_string(kModelFormatVersion)).text("title", model_.title);
+    std::ostringstream root_line;
+    root.writeTo(root_line, "");
+    std::string opening = root_line.str();
+    opening.replace(opening.rfind("/>"), 2, ">");
+    out_ << opening;
+
+    element(ElementWriter("gravity").bound(model_));
+    for (const auto& material : model_.materials) writeMaterial(material);
+    for (const auto& rotor : model_.rotors) writeRotor(rotor);
+    for (const auto& station : model_.stations)
+      if (station.rotor.empty()) writeStation(station);
+    for (const auto& shaft : model_.shaft_couplings) writeShaft(shaft);
+    for (const auto& race : model_.races) writeRace(race);
+    for (const auto& housing : model_.housings) writeHousing(housing);
+    for (const auto& mount : model_.mounts) writeMount(mount);
+    for (const auto& bearing : model_.magnetic_bearings) writeMagnetic(bearing);
+    for (const auto& bearing : model_.fluid_film_bearings) writeFluidFilm(bearing);
+    for (const auto& support : model_.race_supports) writeRaceSupport(support);
+    for (const auto& contact : model_.ring_contacts) writeRingContact(contact);
+    for (const auto& failure : model_.failures)
+      element(ElementWriter("failure").bound(failure).names("elements", failure.elements));
+    for (const auto& perturbation : model_.perturbations) writePerturbation(perturbation);
+    writeSimulation(model_.simulation);
+    out_ << "</rotordrop>\n";
+  }
+
+ private:
+  void element(const ElementWriter& writer) { writer.writeTo(out_, "  "); }
+
+  /// station= (body=) for a lumped station or a race; rotor= and position=
+  /// for a node of the flexible rotor.
+  void attach(ElementWriter& writer, const std::string& attribute, const std::string& body) const {
+    const int index = model_.stationIndex(body);
+    if (index >= 0) {
+      const StationDescription& station = model_.stations[static_cast<std::size_t>(index)];
+      if (!station.rotor.empty()) {
+        writer.text("rotor", station.rotor).number("position", station.position_m);
+        return;
+      }
+      if (model_.hasFlexibleRotor())
+        throw std::invalid_argument("model writer: station '" + body +
+                                    "' is not a node of the flexible rotor; a model with a "
+                                    "flexible rotor has no lumped stations");
+    }
+    writer.text(attribute, body);
+  }
+
+  void writeMaterial(const MaterialDescription& material) {
+    // G, whether it was given or derived from Poisson's ratio.
+    element(ElementWriter("material").bound(material).number("shear_modulus", material.shear_modulus_Pa));
+  }
+
+  void writeRotor(const RotorDescription& rotor) {
+    element(ElementWriter("rotor").bound(rotor));
+    // File order is axial order.
+    for (const auto& section : rotor.sections)
+      element(ElementWriter("section")
+                  .bound(section)
+                  .text("rotor", rotor.name)
+                  .text("material", section.material)
+                  .number("elements", section.min_elements));
+    for (const auto& disk : rotor.disks)
+      // The mass form, also for a disk given by its geometry.
+      element(ElementWriter("disk")
+                  .bound(disk)
+                  .text("rotor", rotor.name)
+                  .number("mass", disk.mass_kg)
+                  .number("polar_inertia", disk.polar_inertia_kg_m2)
+                  .number("diametral_inertia", disk.diametral_inertia_kg_m2));
+  }
+
+  void writeStation(const StationDescription& station) {
+    if (station.unbalance_phase_rad != 0)
+      throw std::invalid_argument("model writer: lumped station '" + station.name +
+                                  "' has an unbalance phase, which the format has only for disks");
+    element(ElementWriter("station").bound(station));
+  }
+
+  void writeShaft(const ShaftCouplingDescription& shaft) {
+    element(ElementWriter("shaft").bound(shaft).names("stations", shaft.stations));
+  }
+
+  void writeRace(const RaceDescription& race) {
+    element(ElementWriter("race").bound(race));
+  }
+
+  void writeHousing(const HousingDescription& housing) {
+    element(ElementWriter("housing").bound(housing));
+  }
+
+  void writeMount(const MountDescription& mount) {
+    element(ElementWriter("mount").bound(mount).text("housing", mount.housing));
+  }
+
+  void writeMagnetic(const MagneticBearingDescription& bearing) {
+    ElementWriter writer("magnetic_bearing");
+    attach(writer.bound(bearing), "station", bearing.station);
+    writer.textIfGiven("housing", bearing.housing);
+    element(writer);
+  }
+
+  void writeFluidFilm(const FluidFilmBearingDescription& bearing) {
+    ElementWriter writer("fluid_film_bearing");
+    attach(writer.bound(bearing), "station", bearing.station);
+    writer.textIfGiven("housing", bearing.housing);
+    element(writer);
+  }
+
+  void writeRaceSupport(const RaceSupportDescription& support) {
+    ElementWriter writer("race_support");
+    writer.bound(support).text("race", support.race).textIfGiven("housing", support.housing);
+    // 0 is what the reader derives when there is no ring contact to take
+    // the radius from (and the drag is off); the format has no way to
+    // write it, since a written drag_radius must be > 0.
+    if (support.drag_radius_m != 0) writer.number("drag_radius", support.drag_radius_m);
+    element(writer);
+  }
+
+  void writeRingContact(const RingContactDescription& contact) {
+    ElementWriter writer("ring_contact");
+    attach(writer.bound(contact), "station", contact.station);
+    writer.textIfGiven("race", contact.race)
+        .textIfGiven("housing", contact.housing)
+        .number("exponent", contact.hertz_exponent);
+    // Without friction a lone coefficient is unused and may exceed the
+    // absent other (read as 0); written together they would have to obey
+    // kinetic <= static.
+    const bool both = contact.friction_law != FrictionLaw::None ||
+                      contact.kinetic_friction <= contact.static_friction;
+    if (both || contact.static_friction != 0) writer.number("static_friction", contact.static_friction);
+    if (both || contact.kinetic_friction != 0) writer.number("kinetic_friction", contact.kinetic_friction);
+    element(writer);
+  }
+
+  void writePerturbation(const StatePerturbation& perturbation) {
+    ElementWriter writer("perturbation");
+    attach(writer.bound(perturbation), "body", perturbation.body);
+    element(writer);
+  }
+
+  void writeSimulation(const SimulationSettings& simulation) {
+    element(ElementWriter("simulation").bound(simulation));
+  }
+
+  const ModelDescription& model_;
+  std::ostream& out_;
+};
+
+}  // namespace
+
+void writeModelXml(const ModelDescription& model, std::ostream& out) {
+  // Into a buffer first, so that a description the format cannot express
+  // leaves no half-written file behind.
+  std::ostringstream text;
+  ModelXmlWriter(model, text).write();
+  out << text.str();
+}
+
+std::string modelXml(const ModelDescription& model) {
+  std::ostringstream text;
+  writeModelXml(model, text);
+  return text.str();
+}
+
+}  // namespace rotordrop

@@ -1,0 +1,308 @@
+// The model writer (ModelWriter.h) against the reader: every shipped model and
+// every test model written and read again is the same description, the
+// writer is a fixed point of read-then-write, it writes every attribute the
+// schema declares, what it writes is valid under models/rotordrop-model.xsd,
+// and an edit of a written file reads back as that edit and nothing else.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/FlexibleTestModels.h"
+#include "common/TestModels.h"
+#include "rotordrop/model/ModelComparison.h"
+#include "rotordrop/model/ModelReader.h"
+#include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/model/ModelWriter.h"
+
+namespace rotordrop {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = ROTORDROP_SOURCE_DIR;
+const fs::path kScratch = fs::path(ROTORDROP_BINARY_DIR) / "tests" / "model_writer_scratch";
+
+std::vector<fs::path> shippedModels() {
+  std::vector<fs::path> models;
+  for (const auto& entry : fs::recursive_directory_iterator(kSource / "models"))
+    if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
+        entry.path().parent_path().filename() != "studies")
+      models.push_back(entry.path());
+  std::sort(models.begin(), models.end());
+  return models;
+}
+
+/// A flexible machine that uses every element the lumped test rigs do not:
+/// material by Poisson's ratio, a geometry-form disk, housings on mounts,
+/// a fixed ring in a housing, a race supported in a housing, perturbations
+/// of a rotor position and of a race, and a failure of each force element.
+const char* const kFlexibleEverything = R"(<?xml version="1.0"?>
+<rotordrop format="1" title="flexible &amp; housed">
+  <gravity x="9.81" y="0.5"/>
+  <material name="steel" youngs_modulus="211 GPa" poisson_ratio="0.3" density="7810" stiffness_damping="2e-5"/>
+  <material name="alu" youngs_modulus="70 GPa" shear_modulus="26 GPa" density="2.7 g/cm^3"/>
+  <rotor name="shaft" spin="9000 rpm" max_element_length="60 mm" mass="consistent" start="centred"
+         reduction="modal" modes_below="5000 Hz"/>
+  <section rotor="shaft" name="left" length="0.2" outer_diameter="60 mm" inner_diameter="20 mm" material="steel" elements="3"/>
+  <section rotor="shaft" length="0.3" outer_diameter="80 mm" material="steel"/>
+  <disk name="wheel" rotor="shaft" position="0.3" width="30 mm" outer_diameter="200 mm" inner_diameter="80 mm"
+        material="alu" unbalance="1e-4" unbalance_phase="30 deg"/>
+  <disk name="collar" rotor="shaft" position="0.45" mass="2" polar_inertia="0.004" diametral_inertia="0.003"/>
+  <housing name="casing" mass="60" diametral_inertia="2.5" position="0.25"/>
+  <mount name="foot1" housing="casing" position="0" stiffness="4e7" damping="100"/>
+  <mount name="foot2" housing="casing" position="0.5" stiffness="4e7"/>
+  <magnetic_bearing name="amb" rotor="shaft" position="0.1" stiffness="2e7" damping="5000" housing="casing"/>
+  <fluid_film_bearing name="jb" rotor="shaft" position="0.4" kxx="1e7" kyy="1.2e7" kxy="-2e6" kyx="3e6"
+                      cxx="2000" cyy="2500" cxy="-100" cyx="150" housing="casing"/>
+  <race name="race1" mass="1.2" polar_inertia="1.5e-3" spin="10 rad/s"/>
+  <race_support name="support1" race="race1" stiffness="5e7" damping="2000" torsional_damping="1e-4"
+                drag_coefficient="0.0015" housing="casing"/>
+  <ring_contact name="touchdown" rotor="shaft" position="0.05" race="race1" clearance="0.25 mm"
+                stiffness="1e9" damping="500" law="linear" friction="stick-slip"
+                static_friction="0.3" kinetic_friction="0.15"/>
+  <ring_contact name="bore" rotor="shaft" position="0.48" housing="casing" clearance="0.3 mm"
+                stiffness="5e10" law="hunt-crossley" exponent="1.4" hunt_crossley_damping="0.2"
+                friction="stribeck" static_friction="0.2" kinetic_friction="0.1" stribeck_velocity="5 mm/s"/>
+  <failure time="0.01" elements="amb jb"/>
+  <failure time="0.02" elements="support1 touchdown bore foot2"/>
+  <perturbation time="0.005" rotor="shaft" position="0.3" dx="1 um" dy="-2 um"/>
+  <perturbation time="0.006" body="race1" dx="3e-9"/>
+  <simulation end_time="0.05" output_interval="2e-4" integrator="dormand-prince" accuracy="1e-7" step="2e-6"/>
+</rotordrop>
+)";
+
+struct RoundTrip {
+  std::string written;
+  ModelDescription read_back;
+};
+
+RoundTrip roundTrip(const ModelDescription& model, const std::string& name) {
+  RoundTrip trip;
+  trip.written = modelXml(model);
+  trip.read_back = readModelString(trip.written, name + " (written)");
+  return trip;
+}
+
+/// A model built in code as the format says it. The one thing a file cannot
+/// say: a race support without a drag radius (0) on a race with a ring
+/// contact, for which the reader takes the ring's radius; without drag
+/// (drag_coefficient 0) the radius makes no difference to the run.
+ModelDescription asTheFormatSaysIt(ModelDescription model) {
+  for (auto& support : model.race_supports) {
+    if (support.drag_radius_m != 0 || support.drag_coefficient != 0) continue;
+    for (const auto& contact : model.ring_contacts)
+      if (contact.race == support.race) {
+        support.drag_radius_m = model.ringRadius(contact);
+        break;
+      }
+  }
+  return model;
+}
+
+void expectRoundTrip(const ModelDescription& model, const std::string& name) {
+  RoundTrip trip;
+  ASSERT_NO_THROW(trip = roundTrip(model, name)) << name << ":\n" << modelXml(model);
+  EXPECT_EQ(modelDifference(asTheFormatSaysIt(model), trip.read_back), "") << name << ":\n"
+                                                                            << trip.written;
+  // The written form of a written model is the same text: nothing is lost
+  // or reformatted on a second pass. (The leading comment names the source.)
+  const auto body = [](const std::string& xml) { return xml.substr(xml.find("<rotordrop ")); };
+  EXPECT_EQ(body(modelXml(trip.read_back)), body(modelXml(asTheFormatSaysIt(model)))) << name;
+}
+
+TEST(ModelWriter, EveryShippedModelReadsBackAsTheSameDescription) {
+  const std::vector<fs::path> models = shippedModels();
+  ASSERT_GE(models.size(), 8u);  // paper rig, five cases, two compressor models
+  for (const auto& path : models) {
+    SCOPED_TRACE(path.string());
+    expectRoundTrip(readModelFile(path.string()), path.filename().string());
+  }
+}
+
+TEST(ModelWriter, TheTestModelsReadBackAsTheSameDescription) {
+  // Built in code, without XML: the struct defaults must be ones the format
+  // can say, and the derived parts (mesh, node stations, race planes) must
+  // be the reader's.
+  expectRoundTrip(test::paperRig(), "paperRig");
+  expectRoundTrip(test::paperRig(5e7, 200), "paperRig(5e7, 200)");
+  expectRoundTrip(test::allElementsRig(), "allElementsRig");
+  expectRoundTrip(test::flexibleRig(), "flexibleRig");
+  expectRoundTrip(test::flexibleRig(3, 5e7), "flexibleRig(3, 5e7)");
+}
+
+TEST(ModelWriter, TheFlexibleEverythingModelReadsBackAsTheSameDescription) {
+  const ModelDescription model = readModelString(kFlexibleEverything, "everything.xml");
+  expectRoundTrip(model, "everything.xml");
+}
+
+TEST(ModelWriter, OverridesAreWrittenAsValues) {
+  const fs::path path = kSource / "models" / "cases" / "B_journal_lost_Kb1e7_Cb200.xml";
+  const ModelDescription model =
+      readModelFile(path.string(), {{"aux1.stiffness", "3e7"}, {"simulation.end_time", "20 ms"}});
+  const std::string written = modelXml(model);
+  EXPECT_NE(written.find("stiffness=\"3e+07 N/m\""), std::string::npos) << written;
+  EXPECT_NE(written.find("end_time=\"0.02 s\""), std::string::npos) << written;
+  EXPECT_EQ(written.find("<include"), std::string::npos);
+  EXPECT_EQ(written.find("<set"), std::string::npos);
+  EXPECT_EQ(modelDifference(model, readModelString(written, "written")), "");
+}
+
+/// (element, attribute) pairs of every element in a written model.
+std::set<std::pair<std::string, std::string>> writtenAttributes(const std::string& xml) {
+  std::set<std::pair<std::string, std::string>> found;
+  const std::regex element_pattern("<([a-z_]+)((\\s+[A-Za-z_:]+=\"[^\"]*\")*)\\s*/?>");
+  const std::regex attribute_pattern("([A-Za-z_:]+)=\"");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element_pattern);
+       it != std::sregex_iterator(); ++it) {
+    const std::string tag = (*it)[1];
+    const std::string attributes = (*it)[2];
+    for (auto a = std::sregex_iterator(attributes.begin(), attributes.end(), attribute_pattern);
+         a != std::sregex_iterator(); ++a)
+      found.insert({tag, (*a)[1]});
+  }
+  return found;
+}
+
+TEST(ModelWriter, WritesEveryAttributeOfTheSchema) {
+  const std::string lumped = modelXml(test::allElementsRig());
+  const std::string flexible = modelXml(readModelString(kFlexibleEverything, "everything.xml"));
+  std::set<std::pair<std::string, std::string>> written = writtenAttributes(lumped);
+  for (const auto& pair : writtenAttributes(flexible)) written.insert(pair);
+
+  // What the writer leaves out on purpose: the resolved model has no
+  // includes or sets, XML Schema markup is for editors, and of two
+  // equivalent forms the writer writes one (G, not nu; a disk's mass and
+  // inertias, not its geometry).
+  const std::set<std::pair<std::string, std::string>> alternatives = {
+      {"material", "poisson_ratio"}, {"disk", "width"},    {"disk", "outer_diameter"},
+      {"disk", "inner_diameter"},    {"disk", "material"},
+  };
+  for (const auto& element : modelSchema()) {
+    if (element.name == "include" || element.name == "set") continue;
+    for (const auto& attribute : element.attributes) {
+      if (attribute.xml_markup || alternatives.count({element.name, attribute.name})) continue;
+      EXPECT_TRUE(written.count({element.name, attribute.name}))
+          << "<" << element.name << "> attribute '" << attribute.name << "' is never written";
+    }
+  }
+  // The list of alternatives names attributes that exist.
+  for (const auto& [tag, name] : alternatives) {
+    ASSERT_NE(findElementSchema(tag), nullptr) << tag;
+    EXPECT_NE(findElementSchema(tag)->attribute(name), nullptr) << tag << "." << name;
+  }
+}
+
+TEST(ModelWriter, EveryWrittenAttributeCarriesItsSiUnit) {
+  const std::string xml = modelXml(readModelString(kFlexibleEverything, "everything.xml"));
+  // A few, against the unit table's SI suffixes as docs/model-format.md
+  // lists them; the shortest form of each number (fixed or exponent,
+  // whichever is shorter).
+  for (const char* expected :
+       {"youngs_modulus=\"2.11e+11 Pa\"", "density=\"2700 kg/m^3\"", "clearance=\"0.00025 m\"",
+        "spin=\"10 rad/s\"", "unbalance=\"1e-04 kg*m\"", "end_time=\"0.05 s\"", "accuracy=\"1e-07\"",
+        "stiffness=\"5e+10\"", "stribeck_velocity=\"0.005 m/s\"", "dx=\"3e-09 m\""})
+    EXPECT_NE(xml.find(expected), std::string::npos) << expected << " in\n" << xml;
+}
+
+TEST(ModelWriter, AHandChangedWrittenFileReadsBackWithTheChange) {
+  const fs::path path = kSource / "models" / "compressor" / "compressor_rotor.xml";
+  const ModelDescription model = readModelFile(path.string());
+  std::string written = modelXml(model);
+  // The DE bearing's stiffness, 2.5e7 N/m in the file, as an editor would change it.
+  const auto line = written.find("<magnetic_bearing name=\"amb_de\"");
+  ASSERT_NE(line, std::string::npos) << written;
+  const std::string before = "stiffness=\"2.5e+07 N/m\"";
+  const auto at = written.find(before, line);
+  ASSERT_LT(at, written.find('\n', line)) << written;
+  written.replace(at, before.size(), "stiffness=\"3e7 N/m\"");
+  fs::create_directories(kScratch);
+  const fs::path edited = kScratch / "edited.xml";
+  std::ofstream(edited) << written;
+  const ModelDescription read_back = readModelFile(edited.string());
+  EXPECT_EQ(modelDifference(model, read_back),
+            "magnetic_bearings[1] (amb_de).stiffness_N_m: 2.5e+07 != 3e+07");
+  ModelDescription expected = model;
+  expected.magnetic_bearings[1].stiffness_N_m = 3e7;
+  EXPECT_EQ(modelDifference(expected, read_back), "");
+}
+
+TEST(ModelComparison, NamesTheFirstDifference) {
+  const ModelDescription a = test::allElementsRig();
+  EXPECT_EQ(modelDifference(a, a), "");
+  ModelDescription b = a;
+  b.ring_contacts[1].stick_stiffness_N_m = 2e8;
+  b.simulation.end_time_s = 1;
+  EXPECT_EQ(modelDifference(a, b), "ring_contacts[1] (" + a.ring_contacts[1].name +
+                                       ").stick_stiffness_N_m: 1e+08 != 2e+08");
+  b = a;
+  b.stations.pop_back();
+  EXPECT_EQ(modelDifference(a, b), "stations.size(): " + std::to_string(a.stations.size()) +
+                                       " != " + std::to_string(a.stations.size() - 1));
+  b = a;
+  b.ring_contacts[2].friction_law = FrictionLaw::None;
+  EXPECT_EQ(modelDifference(a, b), "ring_contacts[2] (" + a.ring_contacts[2].name +
+                                       ").friction_law: stribeck != none");
+  b = a;
+  b.failures[0].elements.push_back("x");
+  EXPECT_NE(modelDifference(a, b).find("failures[0].elements: '"), std::string::npos);
+  // Where a value came from is not part of the model.
+  b = a;
+  b.source_file = "elsewhere.xml";
+  b.stations[0].source_line = 99;
+  EXPECT_EQ(modelDifference(a, b), "");
+}
+
+bool haveXmllint() { return std::system("command -v xmllint >/dev/null 2>&1") == 0; }
+
+TEST(ModelWriter, WrittenFilesAreValidUnderTheShippedXsd) {
+  if (!haveXmllint()) GTEST_SKIP() << "xmllint is not installed (Debian: libxml2-utils)";
+  fs::create_directories(kScratch);
+  std::vector<std::pair<std::string, ModelDescription>> models;
+  for (const auto& path : shippedModels())
+    models.emplace_back(path.filename().string(), readModelFile(path.string()));
+  models.emplace_back("allElementsRig.xml", test::allElementsRig());
+  models.emplace_back("flexibleRig.xml", test::flexibleRig());
+  models.emplace_back("everything.xml", readModelString(kFlexibleEverything, "everything.xml"));
+  for (const auto& [name, model] : models) {
+    const fs::path file = kScratch / ("written_" + name);
+    std::ofstream(file) << modelXml(model);
+    const std::string command = "xmllint --noout --schema '" +
+                                (kSource / "models" / "rotordrop-model.xsd").string() + "' '" +
+                                file.string() + "' 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+    const int status = ::pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name << ":\n" << output;
+  }
+}
+
+TEST(ModelWriter, RefusesWhatTheFormatCannotSay) {
+  // A lumped station in a flexible model: the format places everything on
+  // a flexible rotor by position.
+  ModelDescription model = test::flexibleRig();
+  StationDescription lumped = test::paperRig().stations[0];
+  model.stations.push_back(lumped);
+  model.magnetic_bearings[0].station = lumped.name;
+  EXPECT_THROW(modelXml(model), std::invalid_argument);
+  ModelDescription infinite = test::paperRig();
+  infinite.simulation.end_time_s = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(modelXml(infinite), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rotordrop
