@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/FlexibleTestModels.h"
+#include "common/LevitatedTestModels.h"
 #include "common/TestModels.h"
 #include "rotordrop/model/ModelComparison.h"
 #include "rotordrop/model/ModelReader.h"
@@ -140,6 +141,10 @@ TEST(ModelWriter, TheTestModelsReadBackAsTheSameDescription) {
   expectRoundTrip(test::allElementsRig(), "allElementsRig");
   expectRoundTrip(test::flexibleRig(), "flexibleRig");
   expectRoundTrip(test::flexibleRig(3, 5e7), "flexibleRig(3, 5e7)");
+  // The levitated test machine is XML already: read -> write -> read.
+  for (const char* mass : {"lumped", "consistent"})
+    expectRoundTrip(readModelString(test::stiffRotorOnAmbs(mass, 2e7, 300), "stiff.xml"),
+                    std::string("stiffRotorOnAmbs(") + mass + ")");
 }
 
 TEST(ModelWriter, TheFlexibleEverythingModelReadsBackAsTheSameDescription) {
