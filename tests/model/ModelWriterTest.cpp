@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <regex>
@@ -145,6 +146,27 @@ TEST(ModelWriter, TheTestModelsReadBackAsTheSameDescription) {
   for (const char* mass : {"lumped", "consistent"})
     expectRoundTrip(readModelString(test::stiffRotorOnAmbs(mass, 2e7, 300), "stiff.xml"),
                     std::string("stiffRotorOnAmbs(") + mass + ")");
+}
+
+TEST(ModelWriter, TheFuzzInputsThatReadRoundTripToo) {
+  // Found by the fuzzer or aimed at the reader's limits (tests/model/fuzz):
+  // those that are models at all are written back as the same model.
+  int models = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "tests" / "model" / "fuzz")) {
+    if (entry.path().extension() != ".xml") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ModelDescription model;
+    try {
+      model = readModelString(text, entry.path().filename().string());
+    } catch (const ModelError&) {
+      continue;
+    }
+    ++models;
+    SCOPED_TRACE(entry.path().string());
+    expectRoundTrip(model, entry.path().filename().string());
+  }
+  EXPECT_GE(models, 1) << "long_name_list.xml is a model";
 }
 
 TEST(ModelWriter, TheFlexibleEverythingModelReadsBackAsTheSameDescription) {
