@@ -354,16 +354,17 @@ TEST(OutputSize, ANanosecondOutputIntervalIsRefusedAtTheInterval) {
 
 TEST(OutputSize, MemoryIsLimitedToo) {
   // The inline model's sample: time + 3 doubles for each of 2 stations and
-  // 1 race, three vector headers of 3 pointers, two heap blocks with a
-  // 16-byte malloc header each.
-  const double sample_bytes = 8 * (1 + 3 * 3) + 3 * 24 + 2 * 16;
-  ASSERT_EQ(outputSampleBytes(2, 1, 0), sample_bytes);
-  // 2e7 + 1 samples (fewer than 5e7) of 184 bytes: 3.43 GiB > 2 GiB.
+  // 1 race, four vector headers of 3 pointers (stations, races, contacts,
+  // channels), two heap blocks with a 16-byte malloc header each; the model
+  // has no elements, so no channels.
+  const double sample_bytes = 8 * (1 + 3 * 3) + 4 * 24 + 2 * 16;
+  ASSERT_EQ(outputSampleBytes(2, 1, 0, 0), sample_bytes);
+  // 2e7 + 1 samples (fewer than 5e7) of 208 bytes: 3.87 GiB > 2 GiB.
   expectError({"<simulation end_time=\"1\" output_interval=\"5e-8\"/>"}, 5,
               "<simulation> end_time 1 s with output_interval 5e-8 s gives 2e7 output samples of "
-              "about 184 bytes each (stations 2, races 1, ring contacts 0), 3.43 GiB; expected at "
+              "about 208 bytes each (stations 2, races 1, ring contacts 0), 3.87 GiB; expected at "
               "most 2 GiB of output; raise output_interval or lower end_time");
-  // 1e7 + 1 samples: 1.71 GiB.
+  // 1e7 + 1 samples: 1.94 GiB.
   expectAccepted({"<simulation end_time=\"1\" output_interval=\"1e-7\"/>"});
 }
 
@@ -381,7 +382,8 @@ TEST(OutputSize, TheEstimateMatchesWhatATrajectoryAllocates) {
   GTEST_SKIP() << "AddressSanitizer's allocator does not report through mallinfo2; the "
                   "normal build runs this test";
 #endif
-  // The paper rig's shape: 3 stations, 2 races, 3 contacts.
+  // The paper rig's shape: 3 stations, 2 races, 3 contacts; 10 channels
+  // (2 magnetic bearings x 2, 2 race supports x 3).
   constexpr int kSamples = 20000;
   const struct mallinfo2 before = mallinfo2();
   std::vector<TrajectorySample> samples(kSamples);
@@ -389,10 +391,11 @@ TEST(OutputSize, TheEstimateMatchesWhatATrajectoryAllocates) {
     sample.stations.resize(3);
     sample.races.resize(2);
     sample.contacts.resize(3);
+    sample.channels.resize(10);
   }
   const struct mallinfo2 after = mallinfo2();
   const double measured = static_cast<double>(after.uordblks + after.hblkhd - before.uordblks - before.hblkhd) / kSamples;
-  const double estimated = outputSampleBytes(3, 2, 3);
+  const double estimated = outputSampleBytes(3, 2, 3, 10);
   EXPECT_NEAR(estimated, measured, 0.1 * measured);
 }
 

@@ -55,6 +55,13 @@ TEST(SimbodyForceAllocation, LumpedRigForcesDoNotAllocate) {
   double contact_force_N = 0;
   for (const RingContact& contact : rotor.contacts()) contact_force_N += contact.calcReport(state).normal_force_N;
   EXPECT_GT(contact_force_N, 0);  // the contact branch did run
+  // The elements' output channels, sampled at every output time, into a
+  // vector already of their size.
+  std::vector<double> channels(rotor.channels().size());
+  const long long before_channels = test::allocationCount();
+  for (int repeat = 0; repeat < 20; ++repeat) rotor.sampleChannels(state, channels);
+  EXPECT_EQ(test::allocationCount() - before_channels, 0);
+  EXPECT_EQ(channels.size(), 12u);
   // And the counter counts (so the zero above means something).
   { Vector probe(1000, 0.0); }
   EXPECT_GT(test::allocationCount(), 0);

@@ -26,6 +26,7 @@
 
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/Quantity.h"
+#include "rotordrop/trajectory/ModelOutputChannels.h"
 
 namespace rotordrop {
 
@@ -1302,7 +1303,8 @@ class Converter {
     const SimulationSettings& simulation = model.simulation;
     const double samples = std::ceil(simulation.end_time_s / simulation.output_interval_s - 1e-9) + 1;
     const double sample_bytes = outputSampleBytes(model.stations.size(), model.races.size(),
-                                                  model.ring_contacts.size());
+                                                  model.ring_contacts.size(),
+                                                  modelOutputChannelCount(model));
     const double bytes = samples * sample_bytes;
     if (samples <= kMaxOutputSamples && bytes <= kMaxOutputBytes) return;
 

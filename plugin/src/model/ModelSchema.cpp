@@ -469,14 +469,16 @@ std::string ValueRange::text() const {
 }
 
 double outputSampleBytes(std::size_t station_count, std::size_t race_count,
-                         std::size_t contact_count) {
+                         std::size_t contact_count, std::size_t channel_count) {
   constexpr double kDouble = sizeof(double);
   constexpr double kVectorHeader = sizeof(std::vector<double>);
   // glibc malloc: a 16-byte header per block (and 16-byte granularity).
   constexpr double kHeapBlockOverhead = 16;
   const double bodies = static_cast<double>(station_count) + static_cast<double>(race_count);
-  const double payload = kDouble * (1 + 3 * bodies + 4 * static_cast<double>(contact_count));
-  const int blocks = (station_count > 0) + (race_count > 0) + (contact_count > 0);
+  const double payload = kDouble * (1 + 3 * bodies + 4 * static_cast<double>(contact_count) +
+                                    static_cast<double>(channel_count));
+  const int blocks =
+      (station_count > 0) + (race_count > 0) + (contact_count > 0) + (channel_count > 0);
   return payload + 4 * kVectorHeader + blocks * kHeapBlockOverhead;
 }
 

@@ -16,19 +16,18 @@ class RaceSupportImplementation : public FailableForceImplementation {
       : FailableForceImplementation(forces), race_(race), housing_(housing),
         centre_in_housing_(centre_in_housing), properties_(p) {}
 
+  RaceSupport::Load calcLoad(const State& state) const {
+    if (isFailed(state)) return {};
+    const auto frame = detail::axialFrame(state, housing_, centre_in_housing_);
+    const WorkingLoad load = workingLoad(state, frame);
+    return {load.support, load.torque};
+  }
+
  protected:
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
     const auto frame = detail::axialFrame(state, housing_, centre_in_housing_);
-    const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
-    const Vec2 support = -properties_.stiffness_N_m * motion.position -
-                         properties_.damping_N_s_m * motion.velocity;
+    const auto [support, torque] = workingLoad(state, frame);
     const Vec3 axis = frame.axis();
-    const double spin = ~(race_.getBodyAngularVelocity(state) - frame.angular_velocity) * axis;
-    const double regularized_sign =
-        spin / std::sqrt(spin * spin + square(RaceSupport::kDragRegularization_rad_s));
-    const double torque = -properties_.torsional_damping_N_m_s_rad * spin -
-                          properties_.drag_coefficient * support.norm() *
-                              properties_.drag_radius_m * regularized_sign;
     const Vec3 force = detail::toGround(frame, support);
     race_.applyForceToBodyPoint(state, Vec3(0), force, bodyForces);
     race_.applyBodyTorque(state, torque * axis, bodyForces);
@@ -47,6 +46,25 @@ class RaceSupportImplementation : public FailableForceImplementation {
   }
 
  private:
+  struct WorkingLoad {
+    Vec2 support;   // housing x-y
+    double torque;  // about the housing's z axis
+  };
+  // The law, shared by the force and the report.
+  WorkingLoad workingLoad(const State& state, const detail::AxialFrame& frame) const {
+    const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
+    const Vec2 support = -properties_.stiffness_N_m * motion.position -
+                         properties_.damping_N_s_m * motion.velocity;
+    const Vec3 axis = frame.axis();
+    const double spin = ~(race_.getBodyAngularVelocity(state) - frame.angular_velocity) * axis;
+    const double regularized_sign =
+        spin / std::sqrt(spin * spin + square(RaceSupport::kDragRegularization_rad_s));
+    const double torque = -properties_.torsional_damping_N_m_s_rad * spin -
+                          properties_.drag_coefficient * support.norm() *
+                              properties_.drag_radius_m * regularized_sign;
+    return {support, torque};
+  }
+
   MobilizedBody race_;
   MobilizedBody housing_;
   Vec3 centre_in_housing_;
@@ -65,5 +83,9 @@ RaceSupport::RaceSupport(GeneralForceSubsystem& forces, const MobilizedBody& rac
                          const Properties& properties)
     : FailableForce(forces, new RaceSupportImplementation(forces, race, housing,
                                                           centre_in_housing, properties)) {}
+
+RaceSupport::Load RaceSupport::calcLoad(const State& state) const {
+  return static_cast<const RaceSupportImplementation&>(getImplementation()).calcLoad(state);
+}
 
 }  // namespace rotordrop

@@ -9,6 +9,7 @@
 #include "rotordrop/simbody/MagneticBearing.h"
 #include "rotordrop/simbody/RaceSupport.h"
 #include "rotordrop/simbody/ShaftCoupling.h"
+#include "rotordrop/trajectory/ModelOutputChannels.h"
 
 namespace rotordrop {
 
@@ -41,7 +42,8 @@ double lengthScale(const ModelDescription& model) {
 }  // namespace
 
 SimbodyRotorModel::SimbodyRotorModel(const ModelDescription& model)
-    : model_(model), matter_(system_), forces_(system_) {
+    : model_(model), matter_(system_), forces_(system_),
+      channels_(modelOutputChannels(model)) {
   system_.setDefaultLengthScale(lengthScale(model_));
   // Contact and bearing dynamics have periods of about a millisecond.
   system_.setDefaultTimeScale(1e-3);
@@ -150,32 +152,35 @@ void SimbodyRotorModel::addElements() {
                                                       b.kyy_N_m,   b.cxx_N_s_m, b.cxy_N_s_m,
                                                       b.cyx_N_s_m, b.cyy_N_s_m};
     if (b.housing.empty()) {
-      elements_.emplace(b.name, FluidFilmBearing(forces_, stationBody(b.station), Vec3(0),
-                                                 stationCentre(b.station), coefficients));
+      fluid_film_bearings_.push_back(FluidFilmBearing(forces_, stationBody(b.station), Vec3(0),
+                                                      stationCentre(b.station), coefficients));
     } else {
       const auto [stator, centre] = statorOf(b.housing, stationCentre(b.station)[2]);
-      elements_.emplace(b.name, FluidFilmBearing(forces_, stationBody(b.station), Vec3(0), *stator,
-                                                 centre, coefficients));
+      fluid_film_bearings_.push_back(FluidFilmBearing(forces_, stationBody(b.station), Vec3(0),
+                                                      *stator, centre, coefficients));
     }
+    elements_.emplace(b.name, fluid_film_bearings_.back());
   }
   for (const auto& b : model_.magnetic_bearings) {
     if (b.housing.empty()) {
-      elements_.emplace(b.name, MagneticBearing(forces_, stationBody(b.station), Vec3(0),
-                                                stationCentre(b.station), b.stiffness_N_m,
-                                                b.damping_N_s_m));
+      magnetic_bearings_.push_back(MagneticBearing(forces_, stationBody(b.station), Vec3(0),
+                                                   stationCentre(b.station), b.stiffness_N_m,
+                                                   b.damping_N_s_m));
     } else {
       const auto [stator, centre] = statorOf(b.housing, stationCentre(b.station)[2]);
-      elements_.emplace(b.name, MagneticBearing(forces_, stationBody(b.station), Vec3(0), *stator,
-                                                centre, b.stiffness_N_m, b.damping_N_s_m));
+      magnetic_bearings_.push_back(MagneticBearing(forces_, stationBody(b.station), Vec3(0),
+                                                   *stator, centre, b.stiffness_N_m,
+                                                   b.damping_N_s_m));
     }
+    elements_.emplace(b.name, magnetic_bearings_.back());
   }
   // A mount is the AMB's law (isotropic spring-damper) between a housing
   // point and Ground.
   for (const auto& mount : model_.mounts) {
     const auto [housing, point] = statorOf(mount.housing, mount.position_m);
-    elements_.emplace(mount.name, MagneticBearing(forces_, *housing, point,
-                                                  Vec3(0, 0, mount.position_m),
-                                                  mount.stiffness_N_m, mount.damping_N_s_m));
+    mounts_.push_back(MagneticBearing(forces_, *housing, point, Vec3(0, 0, mount.position_m),
+                                      mount.stiffness_N_m, mount.damping_N_s_m));
+    elements_.emplace(mount.name, mounts_.back());
   }
   for (const auto& shaft : model_.shaft_couplings) {
     std::vector<MobilizedBody> chain;
@@ -193,14 +198,13 @@ void SimbodyRotorModel::addElements() {
                                              support.torsional_damping_N_m_s_rad,
                                              support.drag_coefficient, support.drag_radius_m};
     if (support.housing.empty()) {
-      elements_.emplace(support.name,
-                        RaceSupport(forces_, races_[race],
-                                    Vec3(0, 0, model_.races[race].position_m), properties));
+      race_supports_.push_back(RaceSupport(forces_, races_[race],
+                                           Vec3(0, 0, model_.races[race].position_m), properties));
     } else {
       const auto [housing, centre] = statorOf(support.housing, model_.races[race].position_m);
-      elements_.emplace(support.name,
-                        RaceSupport(forces_, races_[race], *housing, centre, properties));
+      race_supports_.push_back(RaceSupport(forces_, races_[race], *housing, centre, properties));
     }
+    elements_.emplace(support.name, race_supports_.back());
   }
   for (const auto& c : model_.ring_contacts) {
     const MobilizedBody& shaft = stationBody(c.station);
@@ -320,7 +324,37 @@ Trajectory SimbodyRotorModel::emptyTrajectory() const {
   for (const auto& s : model_.stations) trajectory.station_names.push_back(s.name);
   for (const auto& r : model_.races) trajectory.race_names.push_back(r.name);
   for (const auto& c : model_.ring_contacts) trajectory.contact_names.push_back(c.name);
+  trajectory.channels = channels_;
   return trajectory;
+}
+
+void SimbodyRotorModel::sampleChannels(const State& state, std::vector<double>& values) const {
+  values.resize(channels_.size());
+  // The order of modelOutputChannels: each group's elements in model order.
+  std::size_t v = 0;
+  auto put = [&](const Vec2& xy) {
+    values[v++] = xy[0];
+    values[v++] = xy[1];
+  };
+  for (const auto& bearing : magnetic_bearings_) put(bearing.calcForce(state));
+  for (const auto& bearing : fluid_film_bearings_) put(bearing.calcForce(state));
+  for (const auto& support : race_supports_) {
+    const RaceSupport::Load load = support.calcLoad(state);
+    put(load.force_N);
+    values[v++] = load.torque_N_m;
+  }
+  for (const auto& mount : mounts_) put(mount.calcForce(state));
+  // A housing's mass centre is its body origin (no unbalance), so its
+  // coordinates are the node's.
+  for (const auto& housing : housings_) {
+    put(housing.getLateralPosition(state));
+    values[v++] = housing.getQ(state, RotorNodeBody::Tilt1);
+    values[v++] = housing.getQ(state, RotorNodeBody::Tilt2);
+  }
+  if (v != values.size())
+    throw std::logic_error("SimbodyRotorModel: filled " + std::to_string(v) + " of " +
+                           std::to_string(values.size()) +
+                           " channels: the elements and modelOutputChannels disagree");
 }
 
 TrajectorySample SimbodyRotorModel::sample(const State& state) const {
@@ -342,6 +376,7 @@ TrajectorySample SimbodyRotorModel::sample(const State& state) const {
     sample.contacts.push_back({report.penetration_m, report.normal_force_N,
                                report.friction_force_N, report.slip_velocity_m_s});
   }
+  sampleChannels(state, sample.channels);
   return sample;
 }
 

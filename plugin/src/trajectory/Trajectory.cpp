@@ -39,6 +39,8 @@ std::vector<std::string> headerNames(const Trajectory& trajectory) {
   add(trajectory.station_names, kBodyColumns);
   add(trajectory.race_names, kBodyColumns);
   add(trajectory.contact_names, kContactColumns);
+  for (const auto& channel : trajectory.channels)
+    names.push_back(channel.column() + " [" + channel.unit + "]");
   return names;
 }
 
@@ -59,6 +61,37 @@ void splitHeader(const std::string& header, std::string& owner,
   const auto dot = name.rfind('.');
   owner = dot == std::string::npos ? "" : name.substr(0, dot);
   quantity = dot == std::string::npos ? name : name.substr(dot + 1);
+}
+
+// Whether headers[column...] is the block "owner.q0 [..], owner.q1 [..], ..."
+// of the quantities given (a body's or a contact's columns).
+template <std::size_t N>
+bool isBlock(const std::vector<std::string>& headers, std::size_t column,
+             const char* const (&quantities)[N][2]) {
+  if (column + N > headers.size()) return false;
+  std::string first_owner, owner, quantity;
+  for (std::size_t i = 0; i < N; ++i) {
+    splitHeader(headers[column + i], owner, quantity);
+    if (i == 0) first_owner = owner;
+    if (owner.empty() || owner != first_owner || quantity != quantities[i][0]) return false;
+  }
+  return true;
+}
+
+// "AMB1.force_x [N]" -> {"AMB1", "force_x", "N"}; false unless the header has
+// that shape (a non-empty owner, quantity and unit).
+bool parseChannelHeader(const std::string& header, OutputChannel& channel) {
+  const auto unit_start = header.find(" [");
+  if (unit_start == std::string::npos || header.size() < unit_start + 4 || header.back() != ']')
+    return false;
+  const std::string name = header.substr(0, unit_start);
+  const auto dot = name.rfind('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == name.size()) return false;
+  channel.owner = name.substr(0, dot);
+  channel.quantity = name.substr(dot + 1);
+  channel.unit = header.substr(unit_start + 2, header.size() - unit_start - 3);
+  return channel.unit.find_first_of("[]") == std::string::npos &&
+         channel.quantity.find(' ') == std::string::npos;
 }
 
 constexpr const char* kCommentStart = "# rotordrop trajectory";
@@ -130,6 +163,12 @@ bool parseFinite(const std::string& cell, double& value, bool& finite) {
 
 std::string rotordropVersion() { return ROTORDROP_PROJECT_VERSION; }
 
+int Trajectory::channelIndex(const std::string& column) const {
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    if (channels[i].column() == column) return static_cast<int>(i);
+  return -1;
+}
+
 void requireRegularFile(const std::string& path, std::uintmax_t max_bytes) {
   struct stat status {};
   if (::stat(path.c_str(), &status) != 0)
@@ -169,6 +208,14 @@ void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out) {
     for (const auto& contact : sample.contacts)
       out << ',' << contact.penetration_m << ',' << contact.normal_force_N
           << ',' << contact.friction_force_N << ',' << contact.slip_velocity_m_s;
+    // A short row would shift every later column: refuse it here rather than
+    // write a file that reads back wrong.
+    if (sample.channels.size() != trajectory.channels.size())
+      throw std::invalid_argument("trajectory sample at t = " + std::to_string(sample.time_s) +
+                                  " s has " + std::to_string(sample.channels.size()) +
+                                  " channel values for " +
+                                  std::to_string(trajectory.channels.size()) + " channels");
+    for (const double value : sample.channels) out << ',' << value;
     out << '\n';
   }
 }
@@ -199,26 +246,36 @@ Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
 
   // Bodies have columns x, y, spin; contacts penetration, normal_force,
   // friction_force, slip_velocity. Which bodies are races the names decide.
+  // Every column after those blocks is an element's channel.
   std::size_t column = 1;
   std::vector<bool> body_is_race;
   while (column < headers.size()) {
     std::string owner, quantity;
     splitHeader(headers[column], owner, quantity);
-    if (quantity == "x") {
-      if (column + 2 >= headers.size())
-        throw std::runtime_error(where() + ": truncated body columns for '" + owner + "'");
+    if (isBlock(headers, column, kBodyColumns)) {
       const bool is_race = std::find(race_names.begin(), race_names.end(), owner) != race_names.end();
       body_is_race.push_back(is_race);
       (is_race ? trajectory.race_names : trajectory.station_names).push_back(owner);
       column += 3;
-    } else if (quantity == "penetration") {
-      if (column + 3 >= headers.size())
-        throw std::runtime_error(where() + ": truncated contact columns for '" + owner + "'");
+    } else if (isBlock(headers, column, kContactColumns)) {
       trajectory.contact_names.push_back(owner);
       column += 4;
     } else {
-      throw std::runtime_error(where() + ": unexpected column '" + headers[column] + "'");
+      break;
     }
+  }
+  const std::size_t first_channel_column = column;
+  for (; column < headers.size(); ++column) {
+    OutputChannel channel;
+    if (!parseChannelHeader(headers[column], channel))
+      throw std::runtime_error(where() + ": column " + std::to_string(column + 1) + " '" +
+                               headers[column] +
+                               "' is neither part of a body (x, y, spin) or contact "
+                               "(penetration, normal_force, friction_force, slip_velocity) "
+                               "block nor a channel 'owner.quantity [unit]'");
+    if (trajectory.channelIndex(channel.column()) >= 0)
+      throw std::runtime_error(where() + ": channel '" + channel.column() + "' appears twice");
+    trajectory.channels.push_back(std::move(channel));
   }
 
   while (std::getline(in, line)) {
@@ -262,6 +319,8 @@ Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
     for (std::size_t c = 0; c < trajectory.contact_names.size(); ++c, v += 4)
       sample.contacts.push_back(
           {values[v], values[v + 1], values[v + 2], values[v + 3]});
+    sample.channels.assign(values.begin() + static_cast<std::ptrdiff_t>(first_channel_column),
+                           values.end());
     trajectory.samples.push_back(std::move(sample));
   }
   if (in.bad()) throw std::runtime_error(source_name + ": read error");

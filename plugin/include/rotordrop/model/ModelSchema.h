@@ -37,12 +37,14 @@ constexpr double kMaxOutputBytes = 2.0 * 1024 * 1024 * 1024;
 constexpr int kMaxRotorElements = 10000;
 
 /// Estimated bytes of one output sample in memory: the time, x, y and spin
-/// per station and race, four doubles per contact, the four std::vector
-/// headers of a sample and one heap block (with its allocator header) per
-/// non-empty vector; within a few per cent of what glibc allocates for a
-/// TrajectorySample (tests/model/ValueLimitsTest.cpp measures it).
+/// per station and race, four doubles per contact, one per output channel
+/// (modelOutputChannelCount, trajectory/ModelOutputChannels.h), the four
+/// std::vector headers of a sample and one heap block (with its allocator
+/// header) per non-empty vector; within a few per cent of what glibc
+/// allocates for a TrajectorySample (tests/model/ValueLimitsTest.cpp
+/// measures it).
 double outputSampleBytes(std::size_t station_count, std::size_t race_count,
-                         std::size_t contact_count);
+                         std::size_t contact_count, std::size_t channel_count);
 
 /// The interval of valid values of a numeric attribute, in SI units after
 /// unit conversion. Unbounded sides have kind None.

@@ -32,6 +32,15 @@ class RaceSupport : public FailableForce {
               const SimTK::MobilizedBody& housing, const SimTK::Vec3& centre_in_housing,
               const Properties& properties);
   RaceSupport() = default;
+
+  /// What the support applies to the race now (zero when failed), the law
+  /// above: force in the housing's x-y [N] and torque about the spin axis
+  /// (viscous and rolling drag together) [N m]. Stage::Velocity.
+  struct Load {
+    SimTK::Vec2 force_N{0};
+    double torque_N_m = 0;
+  };
+  Load calcLoad(const SimTK::State& state) const;
 };
 
 }  // namespace rotordrop

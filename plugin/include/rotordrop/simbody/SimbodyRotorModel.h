@@ -10,6 +10,9 @@
 
 #include "rotordrop/model/ModelDescription.h"
 #include "rotordrop/simbody/FailableForce.h"
+#include "rotordrop/simbody/FluidFilmBearing.h"
+#include "rotordrop/simbody/MagneticBearing.h"
+#include "rotordrop/simbody/RaceSupport.h"
 #include "rotordrop/simbody/RingContact.h"
 #include "rotordrop/simbody/RotorNodeBody.h"
 #include "rotordrop/simbody/SimbodyLinearization.h"
@@ -81,7 +84,15 @@ class SimbodyRotorModel {
   /// The force element with this model name; throws std::out_of_range.
   const FailableForce& element(const std::string& name) const;
 
-  /// Trajectory with names filled and no samples.
+  /// The elements' output channels, modelOutputChannels(description())
+  /// (trajectory/ModelOutputChannels.h): the order sampleChannels fills.
+  const std::vector<OutputChannel>& channels() const { return channels_; }
+  /// Each channel's value at a state realized to at least Stage::Velocity,
+  /// from the elements' own reports (a failed element reports zeros). values
+  /// is resized to channels().size(): no allocation once it has that size.
+  void sampleChannels(const SimTK::State& state, std::vector<double>& values) const;
+
+  /// Trajectory with names and channels filled and no samples.
   Trajectory emptyTrajectory() const;
   /// The sample of a state realized to at least Stage::Velocity.
   TrajectorySample sample(const SimTK::State& state) const;
@@ -112,6 +123,12 @@ class SimbodyRotorModel {
   std::vector<SimTK::MobilizedBody::Planar> races_;
   std::vector<RingContact> contacts_;
   std::map<std::string, FailableForce> elements_;
+  /// The elements that report channels, each kind in model order.
+  std::vector<MagneticBearing> magnetic_bearings_;
+  std::vector<FluidFilmBearing> fluid_film_bearings_;
+  std::vector<RaceSupport> race_supports_;
+  std::vector<MagneticBearing> mounts_;  // a mount is the magnetic bearing's law
+  std::vector<OutputChannel> channels_;
 };
 
 }  // namespace rotordrop

@@ -59,6 +59,11 @@ struct Trajectory {
   /// value per channel.
   std::vector<OutputChannel> channels;
   std::vector<TrajectorySample> samples;
+  /// Index in channels of the channel named "owner.quantity"
+  /// (OutputChannel::column()), or -1 when this trajectory has none by that
+  /// name (a trajectory of an engine or a file that reports other channels,
+  /// or none): callers look channels up by name, never by position.
+  int channelIndex(const std::string& column) const;
   /// Resolved on every accepted step by the engine (empty for a trajectory
   /// read back from CSV).
   StepHistory step_history;
@@ -67,11 +72,15 @@ struct Trajectory {
 
 /// CSV with one header row whose names carry units, e.g. "M1.x [m]".
 /// Columns: t, per station x, y, spin; per race x, y, spin; per contact
-/// penetration, normal_force, friction_force, slip_velocity.
+/// penetration, normal_force, friction_force, slip_velocity; then one column
+/// per channel, "owner.quantity [unit]" (OutputChannel.h), in channel order.
 void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out);
 /// Reads what writeTrajectoryCsv wrote; body blocks whose owner is listed in
-/// race_names are races, the others stations. Throws std::runtime_error with
-/// "source:line:" on malformed input.
+/// race_names are races, the others stations. The columns after the body
+/// and contact blocks are channels, their owner, quantity and unit parsed
+/// from the header (a file without them, as written before channels
+/// existed, has none). Throws std::runtime_error with "source:line:" on
+/// malformed input.
 Trajectory readTrajectoryCsv(std::istream& in, const std::string& source_name,
                              const std::vector<std::string>& race_names);
 

@@ -1,0 +1,46 @@
+#include "rotordrop/trajectory/ModelOutputChannels.h"
+
+#include <iterator>
+
+namespace rotordrop {
+namespace {
+
+// Quantities and units of each element kind, the single table both the list
+// and its count come from.
+struct ChannelKind {
+  const char* quantity;
+  const char* unit;
+};
+constexpr ChannelKind kLateralForce[] = {{"force_x", "N"}, {"force_y", "N"}};
+constexpr ChannelKind kRaceSupport[] = {{"force_x", "N"}, {"force_y", "N"}, {"drag_torque", "N m"}};
+constexpr ChannelKind kHousing[] = {{"x", "m"}, {"y", "m"}, {"tilt_x", "rad"}, {"tilt_y", "rad"}};
+
+template <typename Elements, std::size_t N>
+void addGroup(const Elements& elements, const ChannelKind (&kinds)[N],
+              std::vector<OutputChannel>& channels) {
+  for (const auto& element : elements)
+    for (const auto& kind : kinds) channels.push_back({element.name, kind.quantity, kind.unit});
+}
+
+}  // namespace
+
+std::vector<OutputChannel> modelOutputChannels(const ModelDescription& model) {
+  std::vector<OutputChannel> channels;
+  channels.reserve(modelOutputChannelCount(model));
+  addGroup(model.magnetic_bearings, kLateralForce, channels);
+  addGroup(model.fluid_film_bearings, kLateralForce, channels);
+  addGroup(model.race_supports, kRaceSupport, channels);
+  addGroup(model.mounts, kLateralForce, channels);
+  addGroup(model.housings, kHousing, channels);
+  return channels;
+}
+
+std::size_t modelOutputChannelCount(const ModelDescription& model) {
+  return std::size(kLateralForce) *
+             (model.magnetic_bearings.size() + model.fluid_film_bearings.size() +
+              model.mounts.size()) +
+         std::size(kRaceSupport) * model.race_supports.size() +
+         std::size(kHousing) * model.housings.size();
+}
+
+}  // namespace rotordrop
