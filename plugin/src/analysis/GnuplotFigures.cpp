@@ -28,6 +28,8 @@ constexpr const char* kLogName = "gnuplot.log";
 // writeFigureScript both use this so they cannot disagree.
 struct Columns {
   std::size_t stations, races, contacts;
+  // After the contacts: the load |F| of each race support whose channels the
+  // trajectory has (supportLoads).
   int time() const { return 1; }
   int stationX(std::size_t s) const { return static_cast<int>(2 + 3 * s); }
   int stationY(std::size_t s) const { return stationX(s) + 1; }
@@ -39,7 +41,26 @@ struct Columns {
     return static_cast<int>(2 + 3 * stations + 3 * races + 2 * c);
   }
   int contactPenetration(std::size_t c) const { return contactForce(c) + 1; }
+  int supportLoad(std::size_t k) const { return contactForce(contacts) + static_cast<int>(k); }
 };
+
+// A race support whose load the trajectory reports, found by the channel
+// names "<support>.force_x" and "<support>.force_y" (an engine or file
+// without them has none to draw).
+struct SupportLoad {
+  std::string name;
+  std::size_t force_x, force_y;
+};
+std::vector<SupportLoad> supportLoads(const ResultsInfo& info, const Trajectory& trajectory) {
+  std::vector<SupportLoad> loads;
+  for (const auto& name : info.race_support_names) {
+    const int x = trajectory.channelIndex(name + ".force_x");
+    const int y = trajectory.channelIndex(name + ".force_y");
+    if (x >= 0 && y >= 0)
+      loads.push_back({name, static_cast<std::size_t>(x), static_cast<std::size_t>(y)});
+  }
+  return loads;
+}
 
 Columns columnsOf(const ResultsInfo& info) {
   return {info.station_names.size(), info.race_names.size(), info.contacts.size()};
@@ -123,6 +144,9 @@ void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajector
     out << ", " << columns.contactForce(c) << ' ' << name << ".normal_force [kN], "
         << columns.contactPenetration(c) << ' ' << name << ".penetration [um]";
   }
+  const auto loads = supportLoads(info, trajectory);
+  for (std::size_t k = 0; k < loads.size(); ++k)
+    out << ", " << columns.supportLoad(k) << ' ' << printableText(loads[k].name) << ".load [kN]";
   out << '\n' << std::setprecision(9);
   for (const auto& sample : trajectory.samples) {
     out << sample.time_s;
@@ -132,6 +156,8 @@ void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajector
             << body.spin_rad_s * kRpmPerRadPerS;
     for (const auto& contact : sample.contacts)
       out << ' ' << contact.normal_force_N * 1e-3 << ' ' << contact.penetration_m * 1e6;
+    for (const auto& load : loads)
+      out << ' ' << std::hypot(sample.channels.at(load.force_x), sample.channels.at(load.force_y)) * 1e-3;
     out << '\n';
   }
 }
@@ -155,7 +181,7 @@ std::vector<std::size_t> shownStations(const ResultsInfo& info) {
 // The script proper; extents (one per station) size the orbit panels so that
 // the clearance circle and the whole orbit fit.
 void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& data_file_name,
-                 const std::vector<OrbitExtents>& extents) {
+                 const std::vector<OrbitExtents>& extents, const std::vector<SupportLoad>& loads) {
   const Columns columns = columnsOf(info);
   const OrbitAxes axes = orbitAxes(info);
   const bool has_drop = !std::isnan(info.drop_time_s);
@@ -169,7 +195,8 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
          "#   gnuplot -e \"formats='svg'\" " << kScriptName << "  (one format)\n"
          "# Layout as in the paper: one row per station - orbit before the drop, orbit\n"
          "# after the drop with the clearance circle, x and y against time, normal\n"
-         "# contact force against time - and a last row with race and rotor spin.\n"
+         "# contact force against time - and a last row with race spin, race support\n"
+         "# load and rotor spin.\n"
          "# Orbits are drawn with gravity pointing down the page.\n\n";
   out << "set encoding utf8\n";
   out << "data = " << gnuplotString(data_file_name) << '\n';
@@ -198,8 +225,8 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     return axes.vertical_is_x ? columns.raceX(r) : columns.raceY(r);
   };
 
-  // Explicit placement rather than "layout": the spin row has two panels
-  // each two columns wide. Fractions of the canvas, top margin for the title.
+  // Explicit placement rather than "layout": the last row has race spin and
+  // support load one column wide each and rotor spin two columns wide. Fractions of the canvas, top margin for the title.
   const double top_margin = 0.055;
   const double row_height = (1.0 - top_margin) / rows;
   auto place = [&](int column, int row, int span) {
@@ -315,10 +342,10 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     out << "  unset arrow 1\n";
   }
 
-  // Last row: race spin and rotor (station) spin, each two columns wide.
+  // Last row: race spin, race support load, rotor (station) spin.
   const int spin_row = static_cast<int>(station_rows);
-  out << "\n  # ---- spins ----\n";
-  auto [origin, size] = place(0, spin_row, 2);
+  out << "\n  # ---- spins and support loads ----\n";
+  auto [origin, size] = place(0, spin_row, 1);
   out << origin << "  set size noratio " << size << '\n'
       << "  set title \"race spin\"\n  set ylabel \"[rpm]\"\n";
   if (has_drop)
@@ -331,6 +358,20 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     for (std::size_t r = 0; r < info.race_names.size(); ++r)
       out << (r ? ", \\\n       " : "") << "data using 1:" << columns.raceSpin(r)
           << " with lines title " << gnuplotString(info.race_names[r]);
+    out << '\n';
+  }
+  // The supports' own channels (force_x, force_y), as |F|.
+  std::tie(origin, size) = place(1, spin_row, 1);
+  out << origin << "  set size noratio " << size << '\n'
+      << "  set title \"race support load |F|\"\n  set ylabel \"|F| [kN]\"\n";
+  if (loads.empty()) {
+    out << "  set label 1 \"no support load channels\" at graph 0.5, 0.5 center\n"
+           "  plot [0:t_end] [0:1] NaN notitle\n  unset label 1\n";
+  } else {
+    out << "  plot ";
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      out << (k ? ", \\\n       " : "") << "data using 1:" << columns.supportLoad(k)
+          << " with lines title " << gnuplotString(loads[k].name);
     out << '\n';
   }
   std::tie(origin, size) = place(2, spin_row, 2);
@@ -349,7 +390,7 @@ void writeFigureScript(std::ostream& out, const ResultsInfo& info, const Traject
   std::vector<OrbitExtents> extents;
   for (std::size_t s = 0; s < info.station_names.size(); ++s)
     extents.push_back(orbitExtents(trajectory, s, info.drop_time_s));
-  writeScript(out, info, data_file_name, extents);
+  writeScript(out, info, data_file_name, extents, supportLoads(info, trajectory));
 }
 
 

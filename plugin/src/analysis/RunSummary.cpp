@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rotordrop/Version.h"
+#include "rotordrop/analysis/ChannelPeaks.h"
 
 namespace rotordrop {
 namespace {
@@ -304,6 +305,16 @@ void writeRunSummaryJson(std::ostream& out, const ModelDescription& model,
                    {"speed_loss_rad_s", number(rotor.speed_loss_rad_s)},
                    {"speed_loss_fraction", number(rotor.speed_loss_fraction)}};
 
+  // The elements' own outputs (docs/metrics.md, "Channel peaks"); empty for
+  // a trajectory without channels.
+  Json& channel_peaks = json["channel_peaks"] = Json::array();
+  for (const auto& peak : channelPeaks(trajectory))
+    channel_peaks.push_back({{"owner", peak.owner},
+                             {"quantity", peak.quantity},
+                             {"unit", peak.unit},
+                             {"peak_magnitude", number(peak.peak_magnitude)},
+                             {"peak_time_s", number(peak.peak_time_s)}});
+
   Json& final_state = json["final_state"] = Json::object();
   if (!trajectory.samples.empty()) {
     const auto& last = trajectory.samples.back();
@@ -490,6 +501,15 @@ ResultsInfo readResultsInfo(const std::string& summary_json_path) {
           finiteNumber(member(c, "radial_clearance_m", path), path + ".radial_clearance_m");
       contact.shaft_radius_m = finiteNumber(member(c, "shaft_radius_m", path), path + ".shaft_radius_m");
       info.contacts.push_back(contact);
+    }
+    // Optional: the figures name the support-load channels after them.
+    if (model.contains("race_supports")) {
+      const auto& supports = list(model["race_supports"], "model.race_supports");
+      for (std::size_t i = 0; i < supports.size(); ++i) {
+        const std::string path = "model.race_supports[" + std::to_string(i) + "]";
+        info.race_support_names.push_back(
+            stringValue(member(supports[i], "name", path), path + ".name"));
+      }
     }
     return info;
   } catch (const std::runtime_error& error) {

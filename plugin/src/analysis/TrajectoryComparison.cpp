@@ -73,6 +73,14 @@ ImpactPeak firstImpactPeak(const Trajectory& trajectory, std::size_t contact, do
   return peak;
 }
 
+namespace {
+void requireSameTimes(const TrajectorySample& sa, const TrajectorySample& sb) {
+  if (std::abs(sa.time_s - sb.time_s) > 1e-9 * std::max(1.0, std::abs(sa.time_s)))
+    throw std::invalid_argument("trajectories are sampled at different times (" +
+                                std::to_string(sa.time_s) + " s and " + std::to_string(sb.time_s) + " s)");
+}
+}  // namespace
+
 std::vector<double> largestStationSeparation(const Trajectory& a, const Trajectory& b, double before_s) {
   if (a.station_names != b.station_names)
     throw std::invalid_argument("trajectories have different stations");
@@ -81,15 +89,50 @@ std::vector<double> largestStationSeparation(const Trajectory& a, const Trajecto
   for (std::size_t k = 0; k < n; ++k) {
     const auto& sa = a.samples[k];
     const auto& sb = b.samples[k];
-    if (std::abs(sa.time_s - sb.time_s) > 1e-9 * std::max(1.0, std::abs(sa.time_s)))
-      throw std::invalid_argument("trajectories are sampled at different times (" +
-                                  std::to_string(sa.time_s) + " s and " + std::to_string(sb.time_s) + " s)");
+    requireSameTimes(sa, sb);
     if (!(sa.time_s < before_s)) break;
     for (std::size_t i = 0; i < largest.size(); ++i)
       largest[i] = std::max(largest[i], std::hypot(sa.stations[i].x_m - sb.stations[i].x_m,
                                                    sa.stations[i].y_m - sb.stations[i].y_m));
   }
   return largest;
+}
+
+std::vector<ChannelDifference> largestChannelDifferences(const Trajectory& a, const Trajectory& b,
+                                                         double before_s) {
+  struct Pair {
+    std::size_t in_a, in_b;
+  };
+  std::vector<Pair> shared;
+  std::vector<ChannelDifference> differences;
+  for (std::size_t i = 0; i < a.channels.size(); ++i) {
+    const int j = b.channelIndex(a.channels[i].column());
+    if (j < 0) continue;
+    if (b.channels[j].unit != a.channels[i].unit)
+      throw std::invalid_argument("channel '" + a.channels[i].column() + "' is in " +
+                                  a.channels[i].unit + " in one trajectory and in " +
+                                  b.channels[j].unit + " in the other");
+    shared.push_back({i, static_cast<std::size_t>(j)});
+    differences.push_back({a.channels[i].column(), a.channels[i].unit, 0, 0});
+  }
+  if (shared.empty()) return differences;
+  const std::size_t n = std::min(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& sa = a.samples[k];
+    const auto& sb = b.samples[k];
+    requireSameTimes(sa, sb);
+    if (!(sa.time_s < before_s)) break;
+    if (sa.channels.size() != a.channels.size() || sb.channels.size() != b.channels.size())
+      throw std::invalid_argument("a sample at " + std::to_string(sa.time_s) +
+                                  " s lacks some of its trajectory's channels");
+    for (std::size_t c = 0; c < shared.size(); ++c) {
+      const double va = sa.channels[shared[c].in_a], vb = sb.channels[shared[c].in_b];
+      differences[c].largest_difference = std::max(differences[c].largest_difference, std::abs(va - vb));
+      differences[c].largest_magnitude =
+          std::max({differences[c].largest_magnitude, std::abs(va), std::abs(vb)});
+    }
+  }
+  return differences;
 }
 
 }  // namespace rotordrop

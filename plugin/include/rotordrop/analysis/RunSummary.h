@@ -17,7 +17,10 @@
 //          failures[{time_s, elements}]},
 //   thresholds {...}, windows[{label, start_s, end_s}],
 //   contacts[{name, ..., verdict, windows[{..., motion, whirl_frequency_Hz}]}],
-//   stations[...], rotor {...}, final_state {stations[...], races[...]}.
+//   stations[...], rotor {...},
+//   channel_peaks[{owner, quantity, unit, peak_magnitude, peak_time_s}]
+//   (ChannelPeaks.h; empty without channels),
+//   final_state {stations[...], races[...]}.
 // NaN (e.g. "never touched") is written as null. Format 2 adds run_id,
 // rotordrop_version, git_revision and warnings to format 1, which is still read.
 
@@ -70,6 +73,8 @@ struct ResultsInfo {
   double end_time_s = 0;
   std::vector<std::string> station_names, race_names;
   std::vector<Contact> contacts;
+  /// model.race_supports[].name (empty if the summary lists none).
+  std::vector<std::string> race_support_names;
 };
 
 /// Largest summary.json readResultsInfo accepts (a real one is a few tens of kB).

@@ -7,6 +7,7 @@
 // engine is called here.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "rotordrop/trajectory/Trajectory.h"
@@ -37,5 +38,21 @@ ImpactPeak firstImpactPeak(const Trajectory& trajectory, std::size_t contact,
 /// std::invalid_argument otherwise).
 std::vector<double> largestStationSeparation(const Trajectory& a, const Trajectory& b,
                                              double before_s);
+
+/// How far apart two trajectories' values of one channel get.
+struct ChannelDifference {
+  std::string column;  // "owner.quantity" (OutputChannel::column())
+  std::string unit;
+  double largest_difference = 0;  // max |a - b| over the compared samples
+  double largest_magnitude = 0;   // max(|a|, |b|) there, a scale for the difference
+};
+/// For every channel that both trajectories have (same name and unit), in
+/// a's channel order, the largest difference over the samples with time <
+/// before_s. Channels only one of them has are skipped, so a trajectory
+/// without channels (an engine that reports none) compares to an empty
+/// list. Same sample-time requirement as largestStationSeparation; throws
+/// std::invalid_argument if a channel of both has different units.
+std::vector<ChannelDifference> largestChannelDifferences(const Trajectory& a, const Trajectory& b,
+                                                         double before_s);
 
 }  // namespace rotordrop
