@@ -2,7 +2,8 @@
 // The paper's figure layout drawn with gnuplot from a results folder: a row
 // per station (orbit before the drop; orbit after the drop with the clearance
 // circle; x and y against time; normal contact force against time) and a row
-// with race spin and rotor spin against time. Units: um, s, kN, rpm. Of a
+// with race spin, each race support's load |F| (its force_x, force_y channels,
+// looked up by name) and rotor spin against time. Units: um, s, kN, rpm. Of a
 // flexible rotor's nodes (more than six stations) only those inside a ring
 // get a row.
 //
