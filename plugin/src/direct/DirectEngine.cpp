@@ -59,62 +59,14 @@ std::string formatNumber(double value) {
   return text;
 }
 
-/// The element with the fastest linear eigenvalue |lambda| of its own
-/// oscillator (spring k and damper c on the mass it moves): what limits an
-/// explicit method's stable step (RK4: |lambda| h < 2.78 on the real axis,
-/// 2.83 on the imaginary axis).
-struct FastestElement {
-  std::string name;
-  double rate_1_s = 0;
-};
-
-FastestElement fastestElement(const ModelDescription& model) {
-  FastestElement fastest;
-  auto consider = [&](const std::string& name, double k, double c, double m) {
-    if (!(m > 0)) return;
-    const double natural = std::sqrt(std::max(0.0, k) / m), half_damping = std::abs(c) / (2 * m);
-    // Underdamped: |lambda| = omega_n; overdamped: the fast real root.
-    const double rate = half_damping > natural
-                            ? half_damping + std::sqrt(half_damping * half_damping - natural * natural)
-                            : natural;
-    if (rate > fastest.rate_1_s) fastest = {name, rate};
-  };
-  auto station_mass = [&](const std::string& name) {
-    const int i = model.stationIndex(name);
-    return i < 0 ? 0.0 : model.stations[i].mass_kg;
-  };
-  for (const auto& b : model.magnetic_bearings)
-    consider(b.name, b.stiffness_N_m, b.damping_N_s_m, station_mass(b.station));
-  for (const auto& b : model.fluid_film_bearings)
-    consider(b.name, std::max(b.kxx_N_m, b.kyy_N_m), std::max(b.cxx_N_s_m, b.cyy_N_s_m),
-             station_mass(b.station));
-  for (const auto& s : model.shaft_couplings)
-    for (const auto& station : s.stations)
-      // The curvature spring [1 -2 1] has the eigenvalue 6 Ks.
-      consider(s.name, 6 * s.bending_stiffness_N_m, 6 * s.bending_damping_N_s_m,
-               station_mass(station));
-  for (const auto& s : model.race_supports) {
-    const int r = model.raceIndex(s.race);
-    if (r >= 0) consider(s.name, s.stiffness_N_m, s.damping_N_s_m, model.races[r].mass_kg);
-  }
-  for (const auto& c : model.ring_contacts) {
-    const double period = contactPeriod(model, c);
-    if (std::isfinite(period)) {
-      const double rate = 2 * M_PI / period;
-      if (rate > fastest.rate_1_s) fastest = {c.name, rate};
-    }
-  }
-  return fastest;
-}
-
 /// What to tell the user when the integration stopped: where, and which
 /// setting most likely did it.
-std::string failureMessage(const ModelDescription& model, const std::string& reason,
-                           double time_s) {
+std::string failureMessage(const ModelDescription& model, const DirectFormulation& formulation,
+                           const std::string& reason, double time_s) {
   const SimulationSettings& settings = model.simulation;
   std::string message = "direct engine: the run failed at t = " + formatNumber(time_s) +
                         " s: " + reason + ". ";
-  const FastestElement fastest = fastestElement(model);
+  const DirectFormulation::FastestElement fastest = formulation.fastestElement();
   if (settings.integrator == IntegratorKind::RungeKutta4Fixed) {
     const double stable_step_s = fastest.rate_1_s > 0 ? 2.78 / fastest.rate_1_s : 0;
     message += "simulation.step = " + formatNumber(settings.fixed_step_s) + " s";
@@ -215,7 +167,8 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
     trajectory.step_history = recorder.finish();
     trajectory.statistics.steps_taken = integrator.steps();
     trajectory.statistics.rhs_evaluations = integrator.rhsEvaluations();
-    throw SimulationFailed(failureMessage(model, failure.what(), failure.time()), failure.time(),
+    throw SimulationFailed(failureMessage(model, formulation, failure.what(), failure.time()),
+                           failure.time(),
                            trajectory);
   }
   // The end time off the output grid is sampled as well.
@@ -240,6 +193,7 @@ Trajectory direct::simulateDirectObserved(const ModelDescription& model, const S
   for (const auto& s : model.stations) trajectory.station_names.push_back(s.name);
   for (const auto& r : model.races) trajectory.race_names.push_back(r.name);
   for (const auto& c : model.ring_contacts) trajectory.contact_names.push_back(c.name);
+  trajectory.channels = formulation.channels();
   trajectory.statistics.engine = "direct";
 
   const SimulationSettings& settings = model.simulation;

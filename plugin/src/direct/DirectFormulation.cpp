@@ -8,32 +8,12 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
+#include "DirectElementFactory.h"
+#include "RingContactElement.h"
 #include "rotordrop/model/StepSizeBound.h"
 
 namespace rotordrop::direct {
 namespace {
-
-// Below this centre distance the contact normal is undefined; the gap is
-// then open by (almost) the whole clearance, so no force depends on the
-// choice, and we take the gravity-free convention n = +x.
-constexpr double kCoincidentCentres_m = 1e-15;
-// Regularization of the sign of the race spin in the rolling drag torque.
-constexpr double kDragSpinRegularization_rad_s = 0.01;
-
-int requireBody(const ModelDescription& model, const std::string& name,
-                const std::string& element, bool station_only) {
-  const int station = model.stationIndex(name);
-  if (station >= 0) return station;
-  if (!station_only) {
-    const int race = model.raceIndex(name);
-    if (race >= 0) return static_cast<int>(model.stations.size()) + race;
-  }
-  throw std::invalid_argument("direct formulation: element '" + element +
-                              "' names unknown " + (station_only ? "station" : "body") +
-                              " '" + name + "'");
-}
-
-double saturate(double value, double limit) { return std::min(limit, std::max(-limit, value)); }
 
 /// A reduced basis of M qdd + K q = f: M-orthonormal columns, K-orthogonal
 /// (Phi^T K Phi = diag(frequencies^2)).
@@ -118,89 +98,41 @@ DirectFormulation::DirectFormulation(const ModelDescription& model) {
       throw std::invalid_argument("direct formulation: body '" + b.name +
                                   "' needs positive mass and polar inertia");
 
-  for (const auto& f : model.fluid_film_bearings) {
-    FluidFilm e{f.name, requireBody(model, f.station, f.name, true),
-                {f.kxx_N_m, f.kxy_N_m, f.kyx_N_m, f.kyy_N_m},
-                {f.cxx_N_s_m, f.cxy_N_s_m, f.cyx_N_s_m, f.cyy_N_s_m}, false, {}};
-    e.stator = housingPoint(model, f.housing, model.stations[e.body].position_m);
-    films_.push_back(e);
-  }
-  for (const auto& m : model.magnetic_bearings) {
-    Magnetic e{m.name, requireBody(model, m.station, m.name, true), m.stiffness_N_m,
-               m.damping_N_s_m, false, {}};
-    e.stator = housingPoint(model, m.housing, model.stations[e.body].position_m);
-    magnets_.push_back(e);
-  }
-  for (const auto& c : model.shaft_couplings) {
-    Coupling e{c.name, {}, c.bending_stiffness_N_m, c.bending_damping_N_s_m,
-               c.torsional_stiffness_N_m_rad, c.torsional_damping_N_m_s_rad};
-    for (const auto& name : c.stations) e.chain.push_back(requireBody(model, name, c.name, true));
-    couplings_.push_back(e);
-  }
-  for (const auto& s : model.race_supports) {
-    const int race = model.raceIndex(s.race);
-    if (race < 0)
-      throw std::invalid_argument("direct formulation: race support '" + s.name +
-                                  "' names unknown race '" + s.race + "'");
-    double drag_radius = s.drag_radius_m;
-    if (!(drag_radius > 0))  // theory.md: defaults to the inner radius of the ring the race forms
-      for (const auto& c : model.ring_contacts)
-        if (c.race == s.race) {
-          drag_radius = model.ringRadius(c);
-          break;
-        }
-    supports_.push_back({s.name, station_count_ + race, s.stiffness_N_m, s.damping_N_s_m,
-                         s.torsional_damping_N_m_s_rad, s.drag_coefficient, drag_radius, false, {}});
-    supports_.back().stator = housingPoint(model, s.housing, model.races[race].position_m);
-  }
-
+  DirectElements elements = makeDirectElements(model);
+  elements_ = std::move(elements.in_force_order);
+  channel_elements_ = std::move(elements.in_channel_order);
+  contacts_.assign(elements.contacts.begin(), elements.contacts.end());
+  // Internal states (the stick-slip contacts'), in model order after the bodies.
   Eigen::Index next_state = 6 * body_count_;
-  for (const auto& c : model.ring_contacts) {
-    Contact e;
-    e.name = c.name;
-    e.shaft = requireBody(model, c.station, c.name, true);
-    e.ring = -1;
-    if (!c.race.empty()) {
-      const int race = model.raceIndex(c.race);
-      if (race < 0)
-        throw std::invalid_argument("direct formulation: contact '" + c.name +
-                                    "' names unknown race '" + c.race + "'");
-      e.ring = station_count_ + race;
+  for (auto& element : elements_)
+    if (element->internalStateCount() > 0) {
+      element->setInternalStateOffset(next_state);
+      next_state += element->internalStateCount();
     }
-    e.clearance_m = c.radial_clearance_m;
-    e.shaft_radius_m = model.stations[e.shaft].shaft_radius_m;
-    if (e.ring < 0) e.fixed_ring = housingPoint(model, c.housing, model.stations[e.shaft].position_m);
-    e.normal_law = c.normal_law;
-    e.kc = c.contact_stiffness;
-    e.exponent = c.normal_law == NormalForceLaw::LinearSpringDamper ? 1.0 : c.hertz_exponent;
-    e.cc = c.contact_damping_N_s_m;
-    e.alpha = c.hunt_crossley_damping_s_m;
-    e.friction_law = c.friction_law;
-    e.mu_s = c.static_friction;
-    e.mu_d = c.kinetic_friction;
-    e.kt = c.stick_stiffness_N_m;
-    e.ct = c.stick_damping_N_s_m;
-    e.tau_s = c.slip_transition_time_s;
-    e.v_stribeck = c.stribeck_velocity_m_s;
-    if (e.friction_law == FrictionLaw::ElasticStickSlip) {
-      if (!(e.kt > 0) || !(e.ct > 0) || !(e.tau_s > 0))
-        throw std::invalid_argument("direct formulation: stick-slip contact '" + c.name +
-                                    "' needs positive stick stiffness, damping and transition time");
-      e.friction_state = next_state;
-      next_state += 2;
-    }
-    contacts_.push_back(e);
-  }
   state_size_ = next_state;
   if (model.hasFlexibleRotor()) setUpFlexibleRotor(model);
-  setUpHousings(model);
+  setUpHousings();
+
+  layout_ = {body_count_, housingCount(), housing_offset_};
 
   if (!contacts_.empty()) {
-    smallest_clearance_m_ = contacts_.front().clearance_m;
-    for (const auto& c : contacts_) smallest_clearance_m_ = std::min(smallest_clearance_m_, c.clearance_m);
+    smallest_clearance_m_ = contacts_.front()->clearance_m();
+    for (const auto* c : contacts_) smallest_clearance_m_ = std::min(smallest_clearance_m_, c->clearance_m());
     if (!(smallest_clearance_m_ > 0)) smallest_clearance_m_ = 1e-3;
   }
   generalized_force_ = Eigen::VectorXd::Zero(3 * body_count_);
+
+  for (const DirectElement* element : channel_elements_) {
+    channel_first_.push_back(channels_.size());
+    element->declareChannels(channels_);
+  }
+  channel_first_.push_back(channels_.size());
+  for (const auto& h : housings_) {
+    channels_.push_back({h.name, "x", "m"});
+    channels_.push_back({h.name, "y", "m"});
+    channels_.push_back({h.name, "tilt_x", "rad"});
+    channels_.push_back({h.name, "tilt_y", "rad"});
+  }
 }
 
 int DirectFormulation::bodyIndex(const std::string& name) const {
@@ -218,32 +150,41 @@ Eigen::VectorXd DirectFormulation::initialState() const {
 
 bool DirectFormulation::failElement(const std::string& name) {
   bool found = false;
-  auto mark = [&](auto& elements) {
-    for (auto& e : elements)
-      if (e.name == name) e.failed = found = true;
-  };
-  mark(mounts_);
-  mark(films_);
-  mark(magnets_);
-  mark(couplings_);
-  mark(supports_);
-  mark(contacts_);
+  for (auto& element : elements_)
+    if (element->name() == name && element->canFail()) {
+      element->setFailed();
+      found = true;
+    }
   return found;
 }
 
 bool DirectFormulation::isFailed(const std::string& name) const {
-  bool failed = false;
-  auto look = [&](const auto& elements) {
-    for (const auto& e : elements)
-      if (e.name == name) failed = failed || e.failed;
-  };
-  look(mounts_);
-  look(films_);
-  look(magnets_);
-  look(couplings_);
-  look(supports_);
-  look(contacts_);
-  return failed;
+  for (const auto& element : elements_)
+    if (element->name() == name && element->failed()) return true;
+  return false;
+}
+
+DirectFormulation::FastestElement DirectFormulation::fastestElement() const {
+  FastestElement fastest;
+  for (const auto& element : elements_) {
+    const double rate = element->fastestRate_1_s();
+    if (rate > fastest.rate_1_s) fastest = {element->name(), rate};
+  }
+  return fastest;
+}
+
+void DirectFormulation::writeChannels(const Eigen::VectorXd& y, double* out) const {
+  const ElementStateView state(y.data(), layout_);
+  for (std::size_t e = 0; e < channel_elements_.size(); ++e) {
+    double* first = out + channel_first_[e];
+    if (channel_elements_[e]->failed())
+      std::fill(first, out + channel_first_[e + 1], 0.0);
+    else
+      channel_elements_[e]->writeChannels(state, first);
+  }
+  std::size_t next = channel_first_.back();
+  for (int h = 0; h < housingCount(); ++h, next += 4)
+    for (int i = 0; i < 4; ++i) out[next + i] = y[housingOffset(h) + i];
 }
 
 void DirectFormulation::shiftBody(Eigen::VectorXd& y, int body, double dx_m, double dy_m) const {
@@ -276,87 +217,7 @@ void DirectFormulation::addGeneralizedForce(int body, double fx, double fy, doub
 }
 
 ContactEvaluation DirectFormulation::evaluateContact(int j, const Eigen::VectorXd& y) const {
-  const Contact& c = contacts_[j];
-  ContactEvaluation out;
-  const Eigen::Index qs = positionOffset(c.shaft), us = velocityOffset(c.shaft);
-  double rx = y[qs], ry = y[qs + 1];
-  double vx = y[us], vy = y[us + 1];
-  const double shaft_spin = y[us + 2];
-  double ring_spin = 0;
-  if (c.ring >= 0) {
-    const Eigen::Index qr = positionOffset(c.ring), ur = velocityOffset(c.ring);
-    rx -= y[qr];
-    ry -= y[qr + 1];
-    vx -= y[ur];
-    vy -= y[ur + 1];
-    ring_spin = y[ur + 2];
-  } else if (c.fixed_ring.housing >= 0) {
-    const Eigen::Vector4d ring = housingPointMotion(c.fixed_ring, y);
-    rx -= ring[0];
-    ry -= ring[1];
-    vx -= ring[2];
-    vy -= ring[3];
-  }
-  const double d = std::hypot(rx, ry);
-  double nx = 1, ny = 0;
-  if (d > kCoincidentCentres_m) {
-    nx = rx / d;
-    ny = ry / d;
-  }
-  const double tx = -ny, ty = nx;
-  const double delta = d - c.clearance_m;
-  const double delta_rate = nx * vx + ny * vy;
-  out.penetration_m = delta;
-  out.penetration_rate_m_s = delta_rate;
-  out.normal_x = nx;
-  out.normal_y = ny;
-  out.shaft_arm_m = c.shaft_radius_m - 0.5 * delta;
-  out.ring_arm_m = c.shaft_radius_m + c.clearance_m + 0.5 * delta;
-  out.slip_velocity_m_s =
-      tx * vx + ty * vy + shaft_spin * out.shaft_arm_m - ring_spin * out.ring_arm_m;
-  if (c.failed) return out;  // no force, states frozen (rates zero)
-
-  double normal = 0;
-  if (delta > 0) {
-    switch (c.normal_law) {
-      case NormalForceLaw::LinearSpringDamper:
-        normal = c.kc * delta + c.cc * delta_rate;
-        break;
-      case NormalForceLaw::HertzViscous:
-        normal = c.kc * std::pow(delta, c.exponent) + c.cc * delta_rate;
-        break;
-      case NormalForceLaw::HertzHuntCrossley:
-        normal = c.kc * std::pow(delta, c.exponent) * (1.0 + 1.5 * c.alpha * delta_rate);
-        break;
-    }
-    normal = std::max(0.0, normal);
-  }
-  out.normal_force_N = normal;
-
-  const double v = out.slip_velocity_m_s;
-  switch (c.friction_law) {
-    case FrictionLaw::None:
-      break;
-    case FrictionLaw::Stribeck: {
-      const double ratio = v / c.v_stribeck;
-      out.friction_force_N = -normal * std::tanh(4.0 * ratio) *
-                             (c.mu_d + (c.mu_s - c.mu_d) * std::exp(-ratio * ratio));
-      break;
-    }
-    case FrictionLaw::ElasticStickSlip: {
-      const double s = y[c.friction_state], sigma = y[c.friction_state + 1];
-      const double mu_eff = c.mu_s - (c.mu_s - c.mu_d) * sigma;
-      const double limit = mu_eff * normal;
-      const double demand = c.kt * s + c.ct * v;
-      const double transmitted = saturate(demand, limit);
-      out.friction_force_N = -transmitted;
-      out.bristle_rate_m_s = (transmitted - c.kt * s) / c.ct;
-      const double sigma_target = std::abs(demand) > limit ? 1.0 : 0.0;
-      out.sliding_rate_1_s = (sigma_target - sigma) / c.tau_s;
-      break;
-    }
-  }
-  return out;
+  return contacts_[j]->evaluate(ElementStateView(y.data(), layout_));
 }
 
 void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
@@ -366,73 +227,16 @@ void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
   generalized_force_.setZero();
   if (!housings_.empty()) housing_force_.setZero();
 
-  for (const auto& f : films_) {
-    if (f.failed) continue;
-    const Eigen::Vector4d r = relativeToStator(f.body, f.stator, y);
-    const double x = r[0], yy = r[1], vx = r[2], vy = r[3];
-    const double fx = -(f.k[0] * x + f.k[1] * yy) - (f.c[0] * vx + f.c[1] * vy);
-    const double fy = -(f.k[2] * x + f.k[3] * yy) - (f.c[2] * vx + f.c[3] * vy);
-    addGeneralizedForce(f.body, fx, fy, 0.0);
-    if (f.stator.housing >= 0) addHousingForce(f.stator, -fx, -fy);
-  }
-  for (const auto& m : magnets_) {
-    if (m.failed) continue;
-    const Eigen::Vector4d r = relativeToStator(m.body, m.stator, y);
-    const double fx = -m.k * r[0] - m.c * r[2], fy = -m.k * r[1] - m.c * r[3];
-    addGeneralizedForce(m.body, fx, fy, 0.0);
-    if (m.stator.housing >= 0) addHousingForce(m.stator, -fx, -fy);
-  }
-  for (const auto& c : couplings_) {
-    if (c.failed) continue;
-    const std::size_t n = c.chain.size();
-    for (std::size_t i = 0; i + 2 < n; ++i) {  // bending on consecutive triples
-      const int a = c.chain[i], b = c.chain[i + 1], e = c.chain[i + 2];
-      const Eigen::Index qa = positionOffset(a), qb = positionOffset(b), qe = positionOffset(e);
-      const Eigen::Index ua = velocityOffset(a), ub = velocityOffset(b), ue = velocityOffset(e);
-      const double fx = c.ks * (y[qa] - 2 * y[qb] + y[qe]) + c.cs * (y[ua] - 2 * y[ub] + y[ue]);
-      const double fy = c.ks * (y[qa + 1] - 2 * y[qb + 1] + y[qe + 1]) +
-                        c.cs * (y[ua + 1] - 2 * y[ub + 1] + y[ue + 1]);
-      addGeneralizedForce(a, -fx, -fy, 0.0);
-      addGeneralizedForce(b, 2 * fx, 2 * fy, 0.0);
-      addGeneralizedForce(e, -fx, -fy, 0.0);
+  const ElementStateView state(y.data(), layout_);
+  const ElementForceView forces(generalized_force_.data(), housing_force_.data(), dydt.data());
+  for (const auto& element : elements_) {
+    if (element->failed()) {
+      // No force, and its internal states stop evolving.
+      const Eigen::Index z = element->internalStateOffset();
+      for (int i = 0; i < element->internalStateCount(); ++i) dydt[z + i] = 0;
+      continue;
     }
-    for (std::size_t i = 0; i + 1 < n; ++i) {  // torsion between neighbours
-      const int a = c.chain[i], b = c.chain[i + 1];
-      const double torque_a = -c.kt * (y[positionOffset(a) + 2] - y[positionOffset(b) + 2]) -
-                              c.ct * (y[velocityOffset(a) + 2] - y[velocityOffset(b) + 2]);
-      addGeneralizedForce(a, 0.0, 0.0, torque_a);
-      addGeneralizedForce(b, 0.0, 0.0, -torque_a);
-    }
-  }
-  for (const auto& s : supports_) {
-    if (s.failed) continue;
-    const Eigen::Vector4d r = relativeToStator(s.body, s.stator, y);
-    const double fx = -s.k * r[0] - s.c * r[2];
-    const double fy = -s.k * r[1] - s.c * r[3];
-    if (s.stator.housing >= 0) addHousingForce(s.stator, -fx, -fy);
-    const double spin = y[velocityOffset(s.body) + 2];
-    const double sign = spin / std::sqrt(spin * spin + kDragSpinRegularization_rad_s *
-                                                           kDragSpinRegularization_rad_s);
-    const double torque =
-        -s.ct * spin - s.drag_coefficient * std::hypot(fx, fy) * s.drag_radius_m * sign;
-    addGeneralizedForce(s.body, fx, fy, torque);
-  }
-  for (int j = 0; j < contactCount(); ++j) {
-    const Contact& c = contacts_[j];
-    const ContactEvaluation e = evaluateContact(j, y);
-    if (c.friction_state >= 0) {
-      dydt[c.friction_state] = e.bristle_rate_m_s;  // zero when failed
-      dydt[c.friction_state + 1] = e.sliding_rate_1_s;
-    }
-    if (c.failed) continue;
-    const double tx = -e.normal_y, ty = e.normal_x;
-    // Force on the shaft at the contact point: -N n + F_t t; torque a_s F_t.
-    const double fx = -e.normal_force_N * e.normal_x + e.friction_force_N * tx;
-    const double fy = -e.normal_force_N * e.normal_y + e.friction_force_N * ty;
-    addGeneralizedForce(c.shaft, fx, fy, e.shaft_arm_m * e.friction_force_N);
-    if (c.ring >= 0) addGeneralizedForce(c.ring, -fx, -fy, -e.ring_arm_m * e.friction_force_N);
-    // A casing has no spin: the friction torque on a fixed ring goes to the ground.
-    else if (c.fixed_ring.housing >= 0) addHousingForce(c.fixed_ring, -fx, -fy);
+    element->addForces(state, forces);
   }
   if (node_count_ > 0) addBeamForces(y);
 
@@ -486,6 +290,8 @@ void DirectFormulation::sampleInto(double t, const Eigen::VectorXd& y, Trajector
     const ContactEvaluation e = evaluateContact(j, y);
     s.contacts[j] = {e.penetration_m, e.normal_force_N, e.friction_force_N, e.slip_velocity_m_s};
   }
+  s.channels.resize(channels_.size());
+  writeChannels(y, s.channels.data());
 }
 
 EnergyBreakdown DirectFormulation::energy(const Eigen::VectorXd& y) const {
@@ -518,51 +324,9 @@ EnergyBreakdown DirectFormulation::energy(const Eigen::VectorXd& y) const {
   for (int h = 0; h < housingCount(); ++h)
     out.gravity_J -= housings_[h].mass_kg *
                      (gx_ * y[housingOffset(h)] + gy_ * y[housingOffset(h) + 1]);
-  for (const auto& mount : mounts_) {
-    if (mount.failed) continue;
-    const Eigen::Vector4d r = housingPointMotion(mount.point, y);
-    out.elastic_J += 0.5 * mount.k * (r[0] * r[0] + r[1] * r[1]);
-  }
-  for (const auto& f : films_) {
-    if (f.failed) continue;
-    const Eigen::Vector4d r = relativeToStator(f.body, f.stator, y);
-    const double x = r[0], yy = r[1];
-    out.elastic_J += 0.5 * (x * (f.k[0] * x + f.k[1] * yy) + yy * (f.k[2] * x + f.k[3] * yy));
-  }
-  for (const auto& m : magnets_) {
-    if (m.failed) continue;
-    const Eigen::Vector4d r = relativeToStator(m.body, m.stator, y);
-    out.elastic_J += 0.5 * m.k * (r[0] * r[0] + r[1] * r[1]);
-  }
-  for (const auto& c : couplings_) {
-    if (c.failed) continue;
-    for (std::size_t i = 0; i + 2 < c.chain.size(); ++i) {
-      const Eigen::Index qa = positionOffset(c.chain[i]), qb = positionOffset(c.chain[i + 1]),
-                         qe = positionOffset(c.chain[i + 2]);
-      const double kx = y[qa] - 2 * y[qb] + y[qe], ky = y[qa + 1] - 2 * y[qb + 1] + y[qe + 1];
-      out.elastic_J += 0.5 * c.ks * (kx * kx + ky * ky);
-    }
-    for (std::size_t i = 0; i + 1 < c.chain.size(); ++i) {
-      const double twist = y[positionOffset(c.chain[i]) + 2] - y[positionOffset(c.chain[i + 1]) + 2];
-      out.elastic_J += 0.5 * c.kt * twist * twist;
-    }
-  }
-  for (const auto& s : supports_) {
-    if (s.failed) continue;
-    const Eigen::Vector4d r = relativeToStator(s.body, s.stator, y);
-    out.elastic_J += 0.5 * s.k * (r[0] * r[0] + r[1] * r[1]);
-  }
-  for (int j = 0; j < contactCount(); ++j) {
-    const Contact& c = contacts_[j];
-    if (c.failed) continue;
-    const ContactEvaluation e = evaluateContact(j, y);
-    if (e.penetration_m > 0)
-      out.elastic_J += c.kc * std::pow(e.penetration_m, c.exponent + 1) / (c.exponent + 1);
-    if (c.friction_state >= 0) {
-      const double s = y[c.friction_state];
-      out.elastic_J += 0.5 * c.kt * s * s;
-    }
-  }
+  const ElementStateView state(y.data(), layout_);
+  for (const auto& element : elements_)
+    if (!element->failed()) out.elastic_J += element->potentialEnergy(state);
   return out;
 }
 
@@ -650,8 +414,9 @@ Eigen::VectorXd DirectFormulation::stateScales() const {
     scale.segment<3>(positionOffset(k)) << length, length, 1.0;
     scale.segment<3>(velocityOffset(k)) << speed, speed, spin;
   }
-  for (const auto& c : contacts_)
-    if (c.friction_state >= 0) scale.segment<2>(c.friction_state) << length, 1.0;
+  for (const auto& element : elements_)
+    if (element->internalStateCount() > 0)
+      element->internalStateScales(length, scale.data() + element->internalStateOffset());
   // A tilt that moves the rotor's ends by the clearance.
   for (int k = 0; k < node_count_; ++k) {
     scale.segment<2>(tiltOffset(k)).setConstant(length / rotor_length_m_);
@@ -784,11 +549,9 @@ void DirectFormulation::setUpModalReduction(const ModelDescription& model) {
   auto attach = [&](int body) {
     if (body >= 0 && body < n) attached[body] = true;
   };
-  for (const auto& f : films_) attach(f.body);
-  for (const auto& m : magnets_) attach(m.body);
-  for (const auto& c : couplings_)
-    for (const int b : c.chain) attach(b);
-  for (const auto& c : contacts_) attach(c.shaft);
+  std::vector<int> acted_on;
+  for (const auto& element : elements_) element->actedOnBodies(acted_on);
+  for (const int body : acted_on) attach(body);
   for (int k = 0; k < n; ++k)
     if (bodies_[k].eccentricity_m != 0) attach(k);
 
@@ -1078,24 +841,7 @@ Eigen::VectorXd DirectFormulation::staticEquilibrium() const {
 // ---------------------------------------------------------------------------
 // Housings on mounts
 
-DirectFormulation::HousingPoint DirectFormulation::housingPoint(const ModelDescription& model,
-                                                                const std::string& housing,
-                                                                double position_m) const {
-  if (housing.empty()) return {};
-  const int index = model.housingIndex(housing);
-  if (index < 0)
-    throw std::invalid_argument("direct formulation: unknown housing '" + housing + "'");
-  return {index, position_m - model.housings[index].position_m};
-}
-
-void DirectFormulation::setUpHousings(const ModelDescription& model) {
-  for (const auto& mount : model.mounts) {
-    Mount m{mount.name, housingPoint(model, mount.housing, mount.position_m), mount.stiffness_N_m,
-            mount.damping_N_s_m};
-    if (m.point.housing < 0)
-      throw std::invalid_argument("direct formulation: mount '" + mount.name + "' names no housing");
-    mounts_.push_back(m);
-  }
+void DirectFormulation::setUpHousings() {
   for (const auto& h : housings_)
     if (!(h.mass_kg > 0) || !(h.diametral_inertia_kg_m2 > 0))
       throw std::invalid_argument("direct formulation: housing '" + h.name +
@@ -1105,38 +851,7 @@ void DirectFormulation::setUpHousings(const ModelDescription& model) {
   housing_force_ = Eigen::VectorXd::Zero(4 * housingCount());
 }
 
-Eigen::Vector4d DirectFormulation::housingPointMotion(const HousingPoint& point,
-                                                      const Eigen::VectorXd& y) const {
-  if (point.housing < 0) return Eigen::Vector4d::Zero();
-  const Eigen::Index q = housingOffset(point.housing), u = housingRateOffset(point.housing);
-  const double a = point.arm_m;
-  return {y[q] + y[q + 3] * a, y[q + 1] - y[q + 2] * a, y[u] + y[u + 3] * a,
-          y[u + 1] - y[u + 2] * a};
-}
-
-Eigen::Vector4d DirectFormulation::relativeToStator(int body, const HousingPoint& stator,
-                                                    const Eigen::VectorXd& y) const {
-  const Eigen::Index q = positionOffset(body), u = velocityOffset(body);
-  Eigen::Vector4d r(y[q], y[q + 1], y[u], y[u + 1]);
-  if (stator.housing >= 0) r -= housingPointMotion(stator, y);
-  return r;
-}
-
-void DirectFormulation::addHousingForce(const HousingPoint& point, double fx, double fy) const {
-  if (point.housing < 0) return;  // the ground takes it
-  double* f = housing_force_.data() + 4 * point.housing;
-  f[0] += fx;
-  f[1] += fy;
-  f[2] -= fy * point.arm_m;  // about x: y = y_h - theta_x a
-  f[3] += fx * point.arm_m;  // about y: x = x_h + theta_y a
-}
-
 void DirectFormulation::housingDerivatives(const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const {
-  for (const Mount& mount : mounts_) {
-    if (mount.failed) continue;
-    const Eigen::Vector4d r = housingPointMotion(mount.point, y);
-    addHousingForce(mount.point, -mount.k * r[0] - mount.c * r[2], -mount.k * r[1] - mount.c * r[3]);
-  }
   for (int h = 0; h < housingCount(); ++h) {
     const Housing& housing = housings_[h];
     const Eigen::Index q = housingOffset(h), u = housingRateOffset(h);

@@ -8,6 +8,7 @@
 // unbalance terms of the paper's eq. 4): docs/direct-formulation.md.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@
 #include <Eigen/LU>
 #include <Eigen/Core>
 
+#include "rotordrop/direct/ContactEvaluation.h"
+#include "rotordrop/direct/DirectElement.h"
 #include "rotordrop/direct/TimoshenkoBeamElement.h"
 
 #include "rotordrop/model/ModelDescription.h"
@@ -22,20 +25,7 @@
 
 namespace rotordrop::direct {
 
-/// Kinematics and forces of one ring contact at one state, exactly as
-/// docs/theory.md defines them (contact point midway between the surfaces).
-struct ContactEvaluation {
-  double penetration_m = 0;        // delta = d - c (negative: open gap)
-  double penetration_rate_m_s = 0; // n . (v_shaft - v_ring)
-  double normal_x = 1, normal_y = 0;  // n, from ring centre towards shaft centre
-  double normal_force_N = 0;       // N >= 0
-  double friction_force_N = 0;     // F_t on the shaft along t = (-n_y, n_x)
-  double slip_velocity_m_s = 0;    // shaft surface relative to ring surface along t
-  double shaft_arm_m = 0;          // a_s = R - delta/2
-  double ring_arm_m = 0;           // a_r = R + c + delta/2
-  double bristle_rate_m_s = 0;     // ds/dt (stick-slip only)
-  double sliding_rate_1_s = 0;     // dsigma/dt (stick-slip only)
-};
+class RingContactElement;
 
 /// Mechanical energy of a state, split so that tests can check conservation.
 struct EnergyBreakdown {
@@ -184,6 +174,28 @@ class DirectFormulation {
   /// The smallest radial clearance of the model's contacts (1 mm if none).
   double smallestClearance() const { return smallest_clearance_m_; }
 
+  /// The output channels (OutputChannel.h) every sample carries, in the
+  /// order both engines report them (docs/results-format.md): each
+  /// magnetic bearing's force_x, force_y [N] on the rotor, each fluid-film
+  /// bearing's, each race support's force_x, force_y [N] on the race and
+  /// drag_torque [N m], each mount's force_x, force_y [N] on the housing,
+  /// then each housing's x, y [m], tilt_x, tilt_y [rad]. A failed element
+  /// reports zeros.
+  const std::vector<OutputChannel>& channels() const { return channels_; }
+  /// The values of channels() at state y into out (channels().size()
+  /// entries); does not allocate.
+  void writeChannels(const Eigen::VectorXd& y, double* out) const;
+
+  /// The element with the fastest linear eigenvalue |lambda| of its own
+  /// oscillator (spring k and damper c on the mass it moves): what limits an
+  /// explicit method's stable step (RK4: |lambda| h < 2.78 on the real axis).
+  /// Empty name and rate 0 if no element has one.
+  struct FastestElement {
+    std::string name;
+    double rate_1_s = 0;
+  };
+  FastestElement fastestElement() const;
+
  private:
   struct Body {
     std::string name;
@@ -196,78 +208,13 @@ class DirectFormulation {
     ElementMatrix stiffness, damping, gyroscopic;  // gyroscopic: consistent mass only
     double torsional_stiffness, torsional_damping;
   };
-  /// A point on a housing's axis that an element acts on: the housing
-  /// (-1: the ground, which does not move) and its axial distance from the
-  /// housing's mass centre.
-  struct HousingPoint {
-    int housing = -1;
-    double arm_m = 0;
-  };
-  struct FluidFilm {
-    std::string name;
-    int body;
-    double k[4], c[4];  // xx, xy, yx, yy
-    bool failed = false;
-    HousingPoint stator;
-  };
-  struct Magnetic {
-    std::string name;
-    int body;
-    double k, c;
-    bool failed = false;
-    HousingPoint stator;
-  };
   struct Housing {
     std::string name;
     double mass_kg, diametral_inertia_kg_m2, position_m;
   };
-  struct Mount {
-    std::string name;
-    HousingPoint point;
-    double k, c;
-    bool failed = false;
-  };
-  struct Coupling {
-    std::string name;
-    std::vector<int> chain;
-    double ks, cs, kt, ct;
-    bool failed = false;
-  };
-  struct Support {
-    std::string name;
-    int body;
-    double k, c, ct, drag_coefficient, drag_radius_m;
-    bool failed = false;
-    HousingPoint stator;
-  };
-  struct Contact {
-    std::string name;
-    int shaft;
-    int ring;  // -1: fixed ring in the housing
-    double clearance_m, shaft_radius_m;
-    NormalForceLaw normal_law;
-    double kc, exponent, cc, alpha;
-    FrictionLaw friction_law;
-    double mu_s, mu_d, kt, ct, tau_s, v_stribeck;
-    Eigen::Index friction_state = -1;  // offset of (s, sigma) in y, or -1
-    HousingPoint fixed_ring;  // the housing of a fixed ring (ring == -1)
-    bool failed = false;
-  };
-
   void addGeneralizedForce(int body, double fx, double fy, double torque) const;
   void setUpFlexibleRotor(const ModelDescription& model);
-  void setUpHousings(const ModelDescription& model);
-  HousingPoint housingPoint(const ModelDescription& model, const std::string& housing,
-                            double position_m) const;
-  /// (x, y, xdot, ydot) of a housing point (small tilts: x + theta_y a,
-  /// y - theta_x a); zero for the ground.
-  Eigen::Vector4d housingPointMotion(const HousingPoint& point, const Eigen::VectorXd& y) const;
-  /// A force (fx, fy) on the housing at the point, with its moment about the
-  /// mass centre (the virtual work of fx, fy on x + theta_y a, y - theta_x a).
-  void addHousingForce(const HousingPoint& point, double fx, double fy) const;
-  /// (x, y, xdot, ydot) of a body's centre relative to a stator point.
-  Eigen::Vector4d relativeToStator(int body, const HousingPoint& stator,
-                                   const Eigen::VectorXd& y) const;
+  void setUpHousings();
   void housingDerivatives(const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const;
   /// Beam, tilt and gyroscopic forces of the flexible rotor into the
   /// generalized forces; then the nodes' lateral and tilt accelerations.
@@ -286,11 +233,14 @@ class DirectFormulation {
   double gx_ = 0, gy_ = 0;
   double smallest_clearance_m_ = 1e-3;
   std::vector<Body> bodies_;
-  std::vector<FluidFilm> films_;
-  std::vector<Magnetic> magnets_;
-  std::vector<Coupling> couplings_;
-  std::vector<Support> supports_;
-  std::vector<Contact> contacts_;
+  StateLayout layout_;
+  // Every force element (DirectElement.h), in the order their forces are
+  // summed; the same in the order of their output channels; the contacts.
+  std::vector<std::unique_ptr<DirectElement>> elements_;
+  std::vector<const DirectElement*> channel_elements_;
+  std::vector<const RingContactElement*> contacts_;
+  std::vector<OutputChannel> channels_;
+  std::vector<std::size_t> channel_first_;  // per channel element, then the housings' first
   // Generalized forces (Q_x, Q_y, Q_theta) per body, preallocated so that
   // derivatives() never allocates; mutable because it is scratch space.
   mutable Eigen::VectorXd generalized_force_;
@@ -313,7 +263,6 @@ class DirectFormulation {
 
   Eigen::Index housing_offset_ = 0;
   std::vector<Housing> housings_;
-  std::vector<Mount> mounts_;
   mutable Eigen::VectorXd housing_force_;  // (Fx, Fy, M_x, M_y) per housing
 
   // Modal reduction: Phi (4n x r) and Phi^T stored apart so that both

@@ -1,0 +1,61 @@
+#include "DirectElementFactory.h"
+
+#include <stdexcept>
+
+#include "RingContactElement.h"
+
+namespace rotordrop::direct {
+
+int ElementSetUp::station(const std::string& name, const std::string& element) const {
+  const int station = model_.stationIndex(name);
+  if (station >= 0) return station;
+  throw std::invalid_argument("direct formulation: element '" + element +
+                              "' names unknown station '" + name + "'");
+}
+
+int ElementSetUp::race(const std::string& name, const std::string& element,
+                       const std::string& kind) const {
+  const int race = model_.raceIndex(name);
+  if (race < 0)
+    throw std::invalid_argument("direct formulation: " + kind + " '" + element +
+                                "' names unknown race '" + name + "'");
+  return stationCount() + race;
+}
+
+double ElementSetUp::bodyMass_kg(int body) const {
+  return body < stationCount() ? model_.stations[body].mass_kg
+                               : model_.races[body - stationCount()].mass_kg;
+}
+
+HousingPoint ElementSetUp::housingPoint(const std::string& housing, double position_m) const {
+  if (housing.empty()) return {};
+  const int index = model_.housingIndex(housing);
+  if (index < 0)
+    throw std::invalid_argument("direct formulation: unknown housing '" + housing + "'");
+  return {index, position_m - model_.housings[index].position_m};
+}
+
+DirectElements makeDirectElements(const ModelDescription& model) {
+  const ElementSetUp setup(model);
+  DirectElements out;
+  std::vector<const DirectElement*> films, magnets, supports, mounts;
+  auto keep = [&](std::unique_ptr<DirectElement> element, std::vector<const DirectElement*>* list) {
+    if (list) list->push_back(element.get());
+    out.in_force_order.push_back(std::move(element));
+  };
+  for (const auto& b : model.fluid_film_bearings) keep(makeFluidFilmBearing(setup, b), &films);
+  for (const auto& b : model.magnetic_bearings) keep(makeMagneticBearing(setup, b), &magnets);
+  for (const auto& c : model.shaft_couplings) keep(makeShaftCoupling(setup, c), nullptr);
+  for (const auto& s : model.race_supports) keep(makeRaceSupport(setup, s), &supports);
+  for (const auto& c : model.ring_contacts) {
+    std::unique_ptr<RingContactElement> contact = makeRingContact(setup, c);
+    out.contacts.push_back(contact.get());
+    keep(std::move(contact), nullptr);
+  }
+  for (const auto& m : model.mounts) keep(makeMount(setup, m), &mounts);
+  for (const auto* list : {&magnets, &films, &supports, &mounts})
+    out.in_channel_order.insert(out.in_channel_order.end(), list->begin(), list->end());
+  return out;
+}
+
+}  // namespace rotordrop::direct

@@ -1,0 +1,66 @@
+// A fluid-film (journal) bearing by its eight linear coefficients: the force
+// on the rotor is -[K] r - [C] r' with r the station relative to its stator.
+
+#include <algorithm>
+
+#include "DirectElementFactory.h"
+
+namespace rotordrop::direct {
+namespace {
+
+class FluidFilmBearingElement final : public DirectElement {
+ public:
+  FluidFilmBearingElement(const ElementSetUp& setup, const FluidFilmBearingDescription& f)
+      : DirectElement(f.name),
+        body_(setup.station(f.station, f.name)),
+        k_{f.kxx_N_m, f.kxy_N_m, f.kyx_N_m, f.kyy_N_m},
+        c_{f.cxx_N_s_m, f.cxy_N_s_m, f.cyx_N_s_m, f.cyy_N_s_m},
+        stator_(setup.housingPoint(f.housing, setup.model().stations[body_].position_m)),
+        rate_1_s_(oscillatorRate_1_s(std::max(f.kxx_N_m, f.kyy_N_m),
+                                     std::max(f.cxx_N_s_m, f.cyy_N_s_m), setup.bodyMass_kg(body_))) {}
+
+  void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
+    double fx, fy;
+    force(state, fx, fy);
+    forces.addBodyForce(body_, fx, fy, 0.0);
+    if (stator_.housing >= 0) forces.addHousingForce(stator_, -fx, -fy);
+  }
+  /// 1/2 r^T K r, like docs/theory.md (conserved only for symmetric K).
+  double potentialEnergy(const ElementStateView& state) const override {
+    const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
+    const double x = r[0], yy = r[1];
+    return 0.5 * (x * (k_[0] * x + k_[1] * yy) + yy * (k_[2] * x + k_[3] * yy));
+  }
+  void actedOnBodies(std::vector<int>& bodies) const override { bodies.push_back(body_); }
+  double fastestRate_1_s() const override { return rate_1_s_; }
+  void declareChannels(std::vector<OutputChannel>& channels) const override {
+    channels.push_back({name(), "force_x", "N"});
+    channels.push_back({name(), "force_y", "N"});
+  }
+  void writeChannels(const ElementStateView& state, double* out) const override {
+    force(state, out[0], out[1]);
+  }
+
+ private:
+  /// The force on the rotor station.
+  void force(const ElementStateView& state, double& fx, double& fy) const {
+    const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
+    const double x = r[0], yy = r[1], vx = r[2], vy = r[3];
+    fx = -(k_[0] * x + k_[1] * yy) - (c_[0] * vx + c_[1] * vy);
+    fy = -(k_[2] * x + k_[3] * yy) - (c_[2] * vx + c_[3] * vy);
+  }
+
+  int body_;
+  double k_[4], c_[4];  // xx, xy, yx, yy
+  HousingPoint stator_;
+  double rate_1_s_;
+};
+
+}  // namespace
+
+std::unique_ptr<DirectElement> makeFluidFilmBearing(const ElementSetUp& setup,
+                                                    const FluidFilmBearingDescription& bearing) {
+  return std::make_unique<FluidFilmBearingElement>(setup, bearing);
+}
+
+}  // namespace rotordrop::direct
