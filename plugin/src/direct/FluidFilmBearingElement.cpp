@@ -19,6 +19,7 @@ class FluidFilmBearingElement final : public DirectElement {
         rate_1_s_(oscillatorRate_1_s(std::max(f.kxx_N_m, f.kyy_N_m),
                                      std::max(f.cxx_N_s_m, f.cyy_N_s_m), setup.bodyMass_kg(body_))) {}
 
+  const char* modelElement() const override { return "fluid_film_bearing"; }
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
     double fx, fy;
     force(state, fx, fy);
@@ -33,6 +34,11 @@ class FluidFilmBearingElement final : public DirectElement {
   }
   void actedOnBodies(std::vector<int>& bodies) const override { bodies.push_back(body_); }
   double fastestRate_1_s() const override { return rate_1_s_; }
+  bool linearBearing(int& body, LinearBearingCoefficients& coefficients) const override {
+    body = body_;
+    coefficients = {k_[0], k_[1], k_[2], k_[3], c_[0], c_[1], c_[2], c_[3]};
+    return true;
+  }
   void declareChannels(std::vector<OutputChannel>& channels) const override {
     channels.push_back({name(), "force_x", "N"});
     channels.push_back({name(), "force_y", "N"});

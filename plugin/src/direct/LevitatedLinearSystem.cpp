@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "DirectElementFactory.h"
+
 namespace rotordrop::direct {
 
 int rotorNodeOfStation(const ModelDescription& model, const std::string& station) {
@@ -43,21 +45,16 @@ LevitatedMachine levitatedMachine(const ModelDescription& model) {
 
   const RotorLinearModel linear(rotor, mesh, rotor.mass);
   machine.system = linear.system();
-  for (const auto& amb : model.magnetic_bearings) {
+  // The bearings are the direct engine's own elements, in the model's
+  // element-table order (magnetic, then fluid-film bearings).
+  const DirectElements elements = makeDirectElements(model);
+  for (const DirectElement* element : elements.in_channel_order) {
     LevitatedBearing b;
-    b.name = amb.name;
-    b.kind = "magnetic_bearing";
-    b.node = rotorNodeOfStation(model, amb.station);
-    b.coefficients = LinearBearingCoefficients::isotropic(amb.stiffness_N_m, amb.damping_N_s_m);
-    machine.bearings.push_back(b);
-  }
-  for (const auto& film : model.fluid_film_bearings) {
-    LevitatedBearing b;
-    b.name = film.name;
-    b.kind = "fluid_film_bearing";
-    b.node = rotorNodeOfStation(model, film.station);
-    b.coefficients = {film.kxx_N_m,   film.kxy_N_m,   film.kyx_N_m,   film.kyy_N_m,
-                      film.cxx_N_s_m, film.cxy_N_s_m, film.cyx_N_s_m, film.cyy_N_s_m};
+    int body = -1;
+    if (!element->linearBearing(body, b.coefficients)) continue;
+    b.name = element->name();
+    b.kind = element->modelElement();
+    b.node = rotorNodeOfStation(model, model.stations.at(body).name);
     machine.bearings.push_back(b);
   }
   for (auto& b : machine.bearings) {

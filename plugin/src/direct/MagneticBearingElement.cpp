@@ -19,6 +19,7 @@ class MagneticBearingElement final : public DirectElement {
         stator_(setup.housingPoint(m.housing, setup.model().stations[body_].position_m)),
         rate_1_s_(oscillatorRate_1_s(m.stiffness_N_m, m.damping_N_s_m, setup.bodyMass_kg(body_))) {}
 
+  const char* modelElement() const override { return "magnetic_bearing"; }
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
     double fx, fy;
     force(state, fx, fy);
@@ -31,6 +32,11 @@ class MagneticBearingElement final : public DirectElement {
   }
   void actedOnBodies(std::vector<int>& bodies) const override { bodies.push_back(body_); }
   double fastestRate_1_s() const override { return rate_1_s_; }
+  bool linearBearing(int& body, LinearBearingCoefficients& coefficients) const override {
+    body = body_;
+    coefficients = LinearBearingCoefficients::isotropic(stiffness_N_m_, damping_N_s_m_);
+    return true;
+  }
   void declareChannels(std::vector<OutputChannel>& channels) const override {
     channels.push_back({name(), "force_x", "N"});
     channels.push_back({name(), "force_y", "N"});

@@ -19,6 +19,7 @@ class MountElement final : public DirectElement {
       throw std::invalid_argument("direct formulation: mount '" + m.name + "' names no housing");
   }
 
+  const char* modelElement() const override { return "mount"; }
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
     double fx, fy;
     force(state, fx, fy);

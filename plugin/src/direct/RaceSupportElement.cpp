@@ -34,6 +34,7 @@ class RaceSupportElement final : public DirectElement {
     rate_1_s_ = oscillatorRate_1_s(k_, c_, model.races[race].mass_kg);
   }
 
+  const char* modelElement() const override { return "race_support"; }
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
     double fx, fy, torque;
     force(state, fx, fy, torque);

@@ -21,6 +21,7 @@ class RingContactElement final : public DirectElement {
   /// of its internal states.
   ContactEvaluation evaluate(const ElementStateView& state) const;
 
+  const char* modelElement() const override { return "ring_contact"; }
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override;
   /// The normal law's spring (integral of kc d^n) and the bristle's.
   double potentialEnergy(const ElementStateView& state) const override;
@@ -28,7 +29,8 @@ class RingContactElement final : public DirectElement {
   void internalStateScales(double length_m, double* scales) const override;
   void actedOnBodies(std::vector<int>& bodies) const override;
   double fastestRate_1_s() const override { return rate_1_s_; }
-  double clearance_m() const override { return clearance_m_; }
+  /// The radial clearance [m].
+  double clearance_m() const { return clearance_m_; }
 
  private:
   int shaft_;

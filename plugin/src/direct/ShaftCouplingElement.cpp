@@ -25,6 +25,7 @@ class ShaftCouplingElement final : public DirectElement {
     }
   }
 
+  const char* modelElement() const override { return "shaft"; }
   void addForces(const ElementStateView& s, const ElementForceView& forces) const override {
     const std::size_t n = chain_.size();
     for (std::size_t i = 0; i + 2 < n; ++i) {  // bending on consecutive triples

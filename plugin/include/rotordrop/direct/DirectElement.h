@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "rotordrop/direct/RotorLinearModel.h"
 #include "rotordrop/trajectory/OutputChannel.h"
 
 namespace rotordrop::direct {
@@ -116,6 +117,8 @@ class DirectElement {
   virtual ~DirectElement() = default;
 
   const std::string& name() const { return name_; }
+  /// The model file's element it was read from ("magnetic_bearing", ...).
+  virtual const char* modelElement() const = 0;
   /// Whether a FailureEvent may name it (every element of the model can today).
   virtual bool canFail() const { return true; }
   bool failed() const { return failed_; }
@@ -143,8 +146,13 @@ class DirectElement {
   /// |lambda| of the element's own fastest linear oscillator [1/s] (0 if it
   /// has none): what bounds an explicit method's stable step.
   virtual double fastestRate_1_s() const { return 0; }
-  /// The radial clearance it imposes [m], or 0 if none (contacts).
-  virtual double clearance_m() const { return 0; }
+  /// An element linear in one body's lateral motion about the centred state
+  /// (a bearing): that body and its stiffness and damping coefficients on
+  /// the body's x, y, which the linear model (LevitatedLinearSystem.h, the
+  /// modal analysis) adds to the rotor's K and C. False for the others.
+  virtual bool linearBearing(int& /*body*/, LinearBearingCoefficients& /*coefficients*/) const {
+    return false;
+  }
 
   /// Output channels (OutputChannel.h): appends the element's, and writes
   /// their values at the state into out (as many as it declared). Does not
