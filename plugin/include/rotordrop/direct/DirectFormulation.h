@@ -75,6 +75,12 @@ struct EnergyBreakdown {
 /// high modes. A node's unbalance then acts as in the consistent form (the
 /// force and the torque about its mass centre).
 ///
+/// The force elements (bearings, couplings, supports, contacts, mounts) are
+/// DirectElement objects (DirectElement.h) built by one factory; this class
+/// is their assembler: bodies, state layout, mass and inertia, the force
+/// accumulators, the one loop over the elements, failures by name, and the
+/// Timoshenko beams, gravity and unbalance of the rotor.
+///
 /// Failure flags are part of the formulation (not of the time argument): the
 /// integration driver ends an interval at each failure time and calls
 /// failElement() there, exactly like the plugin. derivatives() does not allocate.
