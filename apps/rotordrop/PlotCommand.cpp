@@ -21,8 +21,9 @@ std::string description() {
       "drop_figure: the paper's layout, one row per rotor station:\n"
       "  orbit before the drop | orbit after the drop with the clearance circle |\n"
       "  x and y against time  | normal contact force against time\n"
-      "and a last row with race spin and rotor spin against time (a flexible\n"
-      "rotor: one row per node inside a ring).\n"
+      "and a last row with race spin and rotor spin against time and each race\n"
+      "support's load |F| [N] from its output channels (a flexible rotor: one\n"
+      "row per node inside a ring).\n"
       "\n"
       "touchdown_figure: one row per ring contact, with these panels:\n";
   for (const auto& panel : touchdownPanels())

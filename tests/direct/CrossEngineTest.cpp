@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "rotordrop/direct/DirectEngine.h"
@@ -76,6 +78,31 @@ TEST(CrossEngine, PaperCasesAgreeUpToAndAtTheFirstImpact) {
     for (std::size_t i = 0; i < separation.size(); ++i) {
       if (std::isnan(clearance[i])) continue;
       EXPECT_LT(separation[i], 1e-6 * clearance[i]) << m.stations[i].name;
+    }
+    // The elements' own outputs. A bearing's force k x + c v (a support's on
+    // its race) is linear in its body's motion, which the two engines must
+    // agree on to 1e-6 of the clearance (above): so the force must agree to
+    // k times that, with as much again allowed for the damping part (1 mN
+    // floor for forces that stay near zero).
+    ASSERT_EQ(simbody.channels, direct_run.channels);
+    double smallest_clearance = std::numeric_limits<double>::infinity();
+    for (const auto& contact : m.ring_contacts) smallest_clearance = std::min(smallest_clearance, contact.radial_clearance_m);
+    auto elementStiffness = [&](const std::string& owner) {
+      for (const auto& b : m.magnetic_bearings)
+        if (b.name == owner) return b.stiffness_N_m;
+      for (const auto& b : m.fluid_film_bearings)
+        if (b.name == owner)
+          return std::max({std::abs(b.kxx_N_m), std::abs(b.kxy_N_m), std::abs(b.kyx_N_m), std::abs(b.kyy_N_m)});
+      for (const auto& s : m.race_supports)
+        if (s.name == owner) return s.stiffness_N_m;
+      return 0.0;
+    };
+    const auto channel_differences = largestChannelDifferences(simbody, direct_run, first_impact);
+    ASSERT_EQ(channel_differences.size(), simbody.channels.size());
+    for (const auto& d : channel_differences) {
+      const double stiffness = elementStiffness(d.column.substr(0, d.column.find('.')));
+      EXPECT_LE(d.largest_difference, 2 * stiffness * 1e-6 * smallest_clearance + 1e-3)
+          << d.column << " [" << d.unit << "]: largest " << d.largest_magnitude << ", k " << stiffness;
     }
   }
   EXPECT_EQ(cases_with_impact, 4) << "cases B-E drop onto the races, case A does not";
