@@ -8,10 +8,10 @@
 namespace rotordrop::direct {
 namespace {
 
-class FluidFilmBearingElement final : public DirectElement {
+class FluidFilmBearingElement final : public PlanarForceElement {
  public:
   FluidFilmBearingElement(const ElementSetUp& setup, const FluidFilmBearingDescription& f)
-      : DirectElement(f.name),
+      : PlanarForceElement(f.name),
         body_(setup.station(f.station, f.name)),
         k_{f.kxx_N_m, f.kxy_N_m, f.kyx_N_m, f.kyy_N_m},
         c_{f.cxx_N_s_m, f.cxy_N_s_m, f.cyx_N_s_m, f.cyy_N_s_m},
@@ -39,17 +39,10 @@ class FluidFilmBearingElement final : public DirectElement {
     coefficients = {k_[0], k_[1], k_[2], k_[3], c_[0], c_[1], c_[2], c_[3]};
     return true;
   }
-  void declareChannels(std::vector<OutputChannel>& channels) const override {
-    channels.push_back({name(), "force_x", "N"});
-    channels.push_back({name(), "force_y", "N"});
-  }
-  void writeChannels(const ElementStateView& state, double* out) const override {
-    force(state, out[0], out[1]);
-  }
 
  private:
   /// The force on the rotor station.
-  void force(const ElementStateView& state, double& fx, double& fy) const {
+  void force(const ElementStateView& state, double& fx, double& fy) const override {
     const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
     const double x = r[0], yy = r[1], vx = r[2], vy = r[3];
     fx = -(k_[0] * x + k_[1] * yy) - (c_[0] * vx + c_[1] * vy);

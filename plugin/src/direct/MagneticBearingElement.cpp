@@ -9,10 +9,10 @@
 namespace rotordrop::direct {
 namespace {
 
-class MagneticBearingElement final : public DirectElement {
+class MagneticBearingElement final : public PlanarForceElement {
  public:
   MagneticBearingElement(const ElementSetUp& setup, const MagneticBearingDescription& m)
-      : DirectElement(m.name),
+      : PlanarForceElement(m.name),
         body_(setup.station(m.station, m.name)),
         stiffness_N_m_(m.stiffness_N_m),
         damping_N_s_m_(m.damping_N_s_m),
@@ -37,17 +37,10 @@ class MagneticBearingElement final : public DirectElement {
     coefficients = LinearBearingCoefficients::isotropic(stiffness_N_m_, damping_N_s_m_);
     return true;
   }
-  void declareChannels(std::vector<OutputChannel>& channels) const override {
-    channels.push_back({name(), "force_x", "N"});
-    channels.push_back({name(), "force_y", "N"});
-  }
-  void writeChannels(const ElementStateView& state, double* out) const override {
-    force(state, out[0], out[1]);
-  }
 
  private:
   /// The force on the rotor station.
-  void force(const ElementStateView& state, double& fx, double& fy) const {
+  void force(const ElementStateView& state, double& fx, double& fy) const override {
     const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
     fx = -stiffness_N_m_ * r[0] - damping_N_s_m_ * r[2];
     fy = -stiffness_N_m_ * r[1] - damping_N_s_m_ * r[3];

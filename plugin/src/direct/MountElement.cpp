@@ -8,10 +8,10 @@
 namespace rotordrop::direct {
 namespace {
 
-class MountElement final : public DirectElement {
+class MountElement final : public PlanarForceElement {
  public:
   MountElement(const ElementSetUp& setup, const MountDescription& m)
-      : DirectElement(m.name),
+      : PlanarForceElement(m.name),
         point_(setup.housingPoint(m.housing, m.position_m)),
         stiffness_N_m_(m.stiffness_N_m),
         damping_N_s_m_(m.damping_N_s_m) {
@@ -30,17 +30,10 @@ class MountElement final : public DirectElement {
     return 0.5 * stiffness_N_m_ * (r[0] * r[0] + r[1] * r[1]);
   }
   void actedOnBodies(std::vector<int>&) const override {}  // a housing, not a body
-  void declareChannels(std::vector<OutputChannel>& channels) const override {
-    channels.push_back({name(), "force_x", "N"});
-    channels.push_back({name(), "force_y", "N"});
-  }
-  void writeChannels(const ElementStateView& state, double* out) const override {
-    force(state, out[0], out[1]);
-  }
 
  private:
   /// The force on the housing.
-  void force(const ElementStateView& state, double& fx, double& fy) const {
+  void force(const ElementStateView& state, double& fx, double& fy) const override {
     const Eigen::Vector4d r = state.housingPointMotion(point_);
     fx = -stiffness_N_m_ * r[0] - damping_N_s_m_ * r[2];
     fy = -stiffness_N_m_ * r[1] - damping_N_s_m_ * r[3];

@@ -166,6 +166,26 @@ class DirectElement {
   Eigen::Index internal_state_offset_ = -1;
 };
 
+/// An element whose outputs are the planar force (force_x, force_y [N]) it
+/// applies to the body or housing it is named after (a bearing on its
+/// rotor station, a mount on its housing): the channels are declared and
+/// written here, from the same force() its law applies.
+class PlanarForceElement : public DirectElement {
+ public:
+  using DirectElement::DirectElement;
+  void declareChannels(std::vector<OutputChannel>& channels) const override {
+    channels.push_back({name(), "force_x", "N"});
+    channels.push_back({name(), "force_y", "N"});
+  }
+  void writeChannels(const ElementStateView& state, double* out) const override {
+    force(state, out[0], out[1]);
+  }
+
+ protected:
+  /// The force (fx, fy) the element applies at the state.
+  virtual void force(const ElementStateView& state, double& fx, double& fy) const = 0;
+};
+
 /// |lambda| of a spring k and damper c on mass m: omega_n when underdamped,
 /// the fast real root when overdamped; 0 without mass.
 double oscillatorRate_1_s(double stiffness, double damping, double mass_kg);
