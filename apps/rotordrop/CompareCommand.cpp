@@ -374,6 +374,10 @@ int run(const Options& o) {
       if (!std::isnan(t)) first_impact_s = std::min(first_impact_s, t);
     }
   const std::vector<double> separation = largestStationSeparation(ts, td, first_impact_s);
+  // The elements' own outputs over the same interval, reported (not judged:
+  // their natural tolerance is the element's stiffness times the stations'
+  // agreement, which tests/direct/CrossEngineTest.cpp checks).
+  const std::vector<ChannelDifference> channel_differences = largestChannelDifferences(ts, td, first_impact_s);
   std::vector<double> station_clearance(model.stations.size(), kNaN);
   for (const auto& c : model.ring_contacts) {
     double& clearance = station_clearance[model.stationIndex(c.station)];
@@ -490,6 +494,11 @@ int run(const Options& o) {
       json["perturbations"] = {{"count", o.perturbations},
                                {"body", o.perturb_body.empty() ? model.stations.at(0).name : o.perturb_body},
                                {"size_m", number(o.perturbation_size_m)}, {"time_s", number(cmp.dropTime())}};
+    Json& channels = json["channels_before_first_impact"] = Json::array();
+    for (const auto& d : channel_differences)
+      channels.push_back({{"channel", d.column}, {"unit", d.unit},
+                          {"largest_difference", number(d.largest_difference)},
+                          {"largest_magnitude", number(d.largest_magnitude)}});
     Json& metrics = json["metrics"] = Json::array();
     for (std::size_t i = 0; i < cmp.specs().size(); ++i) {
       const auto& spec = cmp.specs()[i];
@@ -541,6 +550,13 @@ int run(const Options& o) {
   for (std::size_t i = 0; i < separation.size(); ++i)
     std::printf("  %-10s %14.4g %14.4g %14.4g  %s\n", model.stations[i].name.c_str(), separation[i],
                 separation[i] / station_clearance[i], o.tol_displacement, separation_ok[i] ? "ok" : "DIFFERS");
+  if (!channel_differences.empty()) {
+    std::printf("\n  element outputs, largest difference before the first impact (reported, not judged)\n");
+    std::printf("  %-32s %8s %14s %14s\n", "channel", "unit", "|difference|", "largest |value|");
+    for (const auto& d : channel_differences)
+      std::printf("  %-32s %8s %14.4g %14.4g\n", d.column.c_str(), d.unit.c_str(), d.largest_difference,
+                  d.largest_magnitude);
+  }
   std::printf("\n  %-52s %15s %15s %12s %11s  %s\n", "metric", "simbody", "direct", "difference", "tolerance", "verdict");
   for (std::size_t i = 0; i < cmp.specs().size(); ++i) {
     const auto& spec = cmp.specs()[i];

@@ -117,4 +117,11 @@ TEST(CompareCommand, CallsAMetricRobustByTheStudyRule) {
     (expected ? robust : sensitive) += 1;
   }
   EXPECT_GT(robust, 0) << r.output;
+  // The elements' outputs are reported for the same interval: every channel
+  // both engines write (case B: 3 bearings and 2 supports, 12 channels).
+  const auto& channels = report.at("channels_before_first_impact");
+  EXPECT_EQ(channels.size(), 12u) << channels.dump();
+  bool has_amb1 = false;
+  for (const auto& c : channels) has_amb1 = has_amb1 || c.at("channel") == "amb1.force_x";
+  EXPECT_TRUE(has_amb1) << channels.dump();
 }
