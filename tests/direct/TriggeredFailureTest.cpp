@@ -135,6 +135,40 @@ TEST(TriggeredFailure, OverloadTripActsAfterItsDelayAndTheSpringForceFollowsTheC
       EXPECT_EQ(sample.channels[static_cast<std::size_t>(simbody_force)], 0.0) << sample.time_s;
 }
 
+TEST(TriggeredFailure, TheDropWindowsStartWhenTheTriggeredFailureActs) {
+  // The only failure is the overload trip above: the machine drops at
+  // (pi / 3) / w + delay, which no schedule in the model says. The metrics
+  // must take the drop from the run, not see a run without a drop.
+  const double k = 1e4, w = std::sqrt(k / 1.0);
+  const double fails_s = (M_PI / 3) / w + 0.002;
+  const std::string failure =
+      R"(<failure elements="amb" trigger="channel" channel="amb.force_x" above="4.905" delay="0.002"/>)";
+  const std::string simulation =
+      R"(<simulation end_time="0.02" output_interval="1e-4" integrator="dormand-prince" accuracy="1e-9"/>)";
+  const ModelDescription model = readModelString(rig(failure, k, simulation), "overload.xml");
+  const std::vector<std::string> labels = possibleWindowLabels(model, 0.02);
+  EXPECT_EQ(labels, (std::vector<std::string>{"before drop", "drop", "after drop"}));
+  for (int engine = 0; engine < 2; ++engine) {
+    SCOPED_TRACE(engine ? "simbody" : "direct");
+    const ModelDescription run_model =
+        engine ? readModelString(rig(failure, k, R"(<simulation end_time="0.02" output_interval="1e-4" integrator="rk-merson" accuracy="1e-8"/>)"), "overload.xml")
+               : model;
+    const Trajectory run = engine ? simulateWithSimbody(run_model) : simulateDirect(run_model);
+    const DropMetrics metrics = computeDropMetrics(run_model, run);
+    EXPECT_NEAR(metrics.drop_time_s, fails_s, engine ? 1e-7 : 1e-9);
+    ASSERT_EQ(metrics.windows.size(), 2u);  // the 0.1 s drop window reaches the end
+    EXPECT_EQ(metrics.windows[0].label, "before drop");
+    EXPECT_EQ(metrics.windows[0].end_s, metrics.drop_time_s);
+    EXPECT_EQ(metrics.windows[1].label, "drop");
+    EXPECT_EQ(metrics.windows[1].start_s, metrics.drop_time_s);
+  }
+  // Without the run's records (a trajectory read back from its CSV) only the
+  // schedule is known, and it has no failure.
+  Trajectory read_back = simulateDirect(model);
+  read_back.failures.clear();
+  EXPECT_TRUE(std::isnan(dropTime(model, read_back)));
+}
+
 TEST(TriggeredFailure, TheStepHistorySeesTheCutStepEndAtTheTrip) {
   // Without delay the AMB fails at the trip: the largest |force| any step
   // saw is the trip level, not the end of a step that went past it.

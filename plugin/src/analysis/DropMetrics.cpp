@@ -16,12 +16,18 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 // show the first impacts within about 0.1 s and the settled motion after.
 constexpr double kDropWindowLength_s = 0.1;
 
-double firstFailureTime(const ModelDescription& model) {
+// The first scheduled failure; a triggered one has no time before the run.
+double firstScheduledFailureTime(const ModelDescription& model) {
   double earliest = kNaN;
   for (const auto& failure : model.failures)
-    if (std::isnan(earliest) || failure.time_s < earliest) earliest = failure.time_s;
+    if (!failure.triggered() && (std::isnan(earliest) || failure.time_s < earliest))
+      earliest = failure.time_s;
   return earliest;
 }
+
+const char* const kBeforeDrop = "before drop";
+const char* const kDrop = "drop";
+const char* const kAfterDrop = "after drop";
 
 void checkNames(const std::vector<std::string>& expected,
                 const std::vector<std::string>& actual, const char* what) {
@@ -320,15 +326,41 @@ StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& t
 
 }  // namespace
 
-std::vector<TimeWindow> defaultTimeWindows(const ModelDescription& model, double end_time_s) {
-  const double failure = firstFailureTime(model);
-  if (std::isnan(failure) || failure >= end_time_s) return {{"whole run", 0.0, end_time_s}};
+std::vector<TimeWindow> defaultTimeWindows(double drop_time_s, double end_time_s) {
+  if (std::isnan(drop_time_s) || drop_time_s >= end_time_s) return {{"whole run", 0.0, end_time_s}};
   std::vector<TimeWindow> windows;
-  if (failure > 0) windows.push_back({"before drop", 0.0, failure});
-  const double drop_end = std::min(end_time_s, failure + kDropWindowLength_s);
-  windows.push_back({"drop", failure, drop_end});
-  if (drop_end < end_time_s) windows.push_back({"after drop", drop_end, end_time_s});
+  if (drop_time_s > 0) windows.push_back({kBeforeDrop, 0.0, drop_time_s});
+  const double drop_end = std::min(end_time_s, drop_time_s + kDropWindowLength_s);
+  windows.push_back({kDrop, drop_time_s, drop_end});
+  if (drop_end < end_time_s) windows.push_back({kAfterDrop, drop_end, end_time_s});
   return windows;
+}
+
+std::vector<TimeWindow> defaultTimeWindows(const ModelDescription& model, double end_time_s) {
+  return defaultTimeWindows(firstScheduledFailureTime(model), end_time_s);
+}
+
+std::vector<std::string> possibleWindowLabels(const ModelDescription& model, double end_time_s) {
+  const bool any_triggered = std::any_of(model.failures.begin(), model.failures.end(),
+                                         [](const FailureEvent& f) { return f.triggered(); });
+  std::vector<std::string> labels;
+  for (const auto& window : defaultTimeWindows(model, end_time_s)) labels.push_back(window.label);
+  // A trigger may fire (before a scheduled failure, or with none) or not.
+  if (any_triggered) labels = {kBeforeDrop, kDrop, kAfterDrop};
+  return labels;
+}
+
+double dropTime(const ModelDescription& model, const Trajectory& trajectory) {
+  const double end_s = trajectory.samples.empty() ? kNaN : trajectory.samples.back().time_s;
+  double earliest = kNaN;
+  if (trajectory.failures.empty()) {
+    earliest = firstScheduledFailureTime(model);
+  } else {
+    for (const auto& record : trajectory.failures)
+      if (std::isnan(earliest) || record.time_s < earliest) earliest = record.time_s;
+  }
+  // A failure at or after the end never acts: no drop (and a warning).
+  return earliest < end_s ? earliest : kNaN;
 }
 
 int countContactEpisodes(const std::vector<double>& normal_force_N, double threshold_N) {
@@ -369,11 +401,10 @@ DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& 
                                   : StepHistoryRecorder::fromSamples(trajectory);
   DropMetrics metrics;
   metrics.settings = settings;
-  // A failure at or after the end never acts: no drop (and a warning).
-  metrics.drop_time_s = firstFailureTime(model);
-  if (metrics.drop_time_s >= trajectory.samples.back().time_s) metrics.drop_time_s = kNaN;
-  metrics.windows =
-      windows.empty() ? defaultTimeWindows(model, trajectory.samples.back().time_s) : windows;
+  metrics.drop_time_s = dropTime(model, trajectory);
+  metrics.windows = windows.empty()
+                        ? defaultTimeWindows(metrics.drop_time_s, trajectory.samples.back().time_s)
+                        : windows;
   for (std::size_t c = 0; c < model.ring_contacts.size(); ++c)
     metrics.contacts.push_back(
         contactMetrics(model, trajectory, history, c, metrics.windows, settings));

@@ -72,15 +72,15 @@ std::vector<MetricDefinition> availableMetrics(const ModelDescription& model) {
       {"whirl_frequency_Hz", "Hz", [](const CW& w) { return w.whirl.whirl_frequency_Hz; }},
       {"net_revolutions", "", [](const CW& w) { return w.whirl.net_revolutions; }},
   };
-  const auto windows = defaultTimeWindows(model, model.simulation.end_time_s);
+  const auto window_labels = possibleWindowLabels(model, model.simulation.end_time_s);
   for (std::size_t j = 0; j < model.ring_contacts.size(); ++j) {
     const std::string& c = model.ring_contacts[j].name;
     for (const auto& f : contact_fields) {
       auto get = f.get;
       add(c + "." + f.field, f.field, f.unit, [j, get](const DropMetrics& m) { return MetricValue{get(m.contacts.at(j)), ""}; });
     }
-    for (const auto& w : windows) {
-      const std::string label = w.label, prefix = c + "." + windowKey(w.label) + ".";
+    for (const auto& label : window_labels) {
+      const std::string prefix = c + "." + windowKey(label) + ".";
       // By label, not index: a point whose parameters move the failure keeps its names.
       auto window = [j, label](const DropMetrics& m) -> const CW* {
         for (const auto& cw : m.contacts.at(j).windows)

@@ -24,11 +24,25 @@ struct TimeWindow {
   double end_s = 0;
 };
 
-/// The default windows: [0, first failure] "before drop", [failure,
-/// failure + 0.1 s] "drop", [failure + 0.1 s, end] "after drop" (empty windows
-/// are left out). Without failures, one window [0, end] "whole run".
+/// The default windows: [0, drop] "before drop", [drop, drop + 0.1 s]
+/// "drop", [drop + 0.1 s, end] "after drop" (empty windows are left out).
+/// Without a drop (drop_time_s NaN, or at or after the end), one window
+/// [0, end] "whole run".
+std::vector<TimeWindow> defaultTimeWindows(double drop_time_s, double end_time_s);
+/// The same with the drop at the model's first scheduled failure: what is
+/// known before a run (a triggered failure's time is not).
 std::vector<TimeWindow> defaultTimeWindows(const ModelDescription& model,
                                            double end_time_s);
+/// The labels of the windows a run of the model can have, in order: those of
+/// the scheduled windows, or all three drop windows when a triggered failure
+/// can move the drop (for tables whose columns are fixed before the runs).
+std::vector<std::string> possibleWindowLabels(const ModelDescription& model, double end_time_s);
+
+/// When the machine dropped: the earliest failure the run carried out before
+/// its end (Trajectory::failures, scheduled and triggered alike). A
+/// trajectory without failure records (read back from a CSV) falls back to
+/// the model's scheduled failures. NaN if nothing failed before the end.
+double dropTime(const ModelDescription& model, const Trajectory& trajectory);
 
 /// Limits of the validity guards (ValidityGuards.h, docs/metrics.md).
 struct ValidityLimits {
@@ -156,7 +170,7 @@ struct ValidityWarning {
 /// Everything computeDropMetrics measured.
 struct DropMetrics {
   std::vector<TimeWindow> windows;
-  double drop_time_s = 0;  // first failure time, NaN if nothing fails before the end
+  double drop_time_s = 0;  // dropTime(): the first failure that acted, NaN if none
   std::vector<ContactMetrics> contacts;  // model order
   std::vector<StationMetrics> stations;  // model order
   RotorSpeedMetrics rotor;
@@ -165,7 +179,7 @@ struct DropMetrics {
   std::vector<ValidityWarning> warnings;
 };
 
-/// Computes the metrics. windows empty: defaultTimeWindows. The trajectory's
+/// Computes the metrics. windows empty: defaultTimeWindows(dropTime()). The trajectory's
 /// station, race and contact lists must match the model's (by name, in model
 /// order) — throws std::invalid_argument naming the first mismatch otherwise.
 DropMetrics computeDropMetrics(const ModelDescription& model, const Trajectory& trajectory,
