@@ -204,17 +204,11 @@ double windowMeanRaceSpin(const Trajectory& t, int race, double start, double en
   return count ? sum / count : kNaN;
 }
 
-double firstFailureTime(const ModelDescription& m) {
-  double t = kNaN;
-  for (const auto& f : m.failures)
-    if (std::isnan(t) || f.time_s < t) t = f.time_s;
-  return t;
-}
-
 class Comparison {
  public:
-  Comparison(const ModelDescription& model, const Options& options) : model_(model), options_(options) {
-    drop_s_ = firstFailureTime(model);
+  // drop_s: when the machine dropped (dropTime() of a run; NaN: no drop).
+  Comparison(const ModelDescription& model, const Options& options, double drop_s)
+      : model_(model), options_(options), drop_s_(drop_s) {
     const double base = std::isnan(drop_s_) ? 0.0 : drop_s_;
     for (std::size_t w = 0; w < options.windows.size(); ++w) {
       const double start = base + options.windows[w].first, end = std::min(model.simulation.end_time_s, base + options.windows[w].second);
@@ -352,15 +346,21 @@ int run(const Options& o) {
   const ModelDescription model = readModelFile(o.model_path, o.overrides);
   if (!o.perturb_body.empty() && model.stationIndex(o.perturb_body) < 0 && model.raceIndex(o.perturb_body) < 0)
     throw UsageError("--perturb-body: the model has no station or race '" + o.perturb_body + "'");
-  Comparison cmp(model, o);
-  if (o.perturbations > 0 && std::isnan(cmp.dropTime()))
+  if (o.perturbations > 0 && model.failures.empty())
     throw UsageError("--perturbations needs a failure (the drop) in the model");
 
   auto progressLine = [&](const std::string& what) {
     if (!o.json) std::cerr << "  running " << what << "...\n";
   };
   progressLine("simbody");
-  const RunMetrics simbody = cmp.evaluate(simulateWithSimbody(engineModel(model, o, false)));
+  Trajectory simbody_trajectory = simulateWithSimbody(engineModel(model, o, false));
+  // The windows and the perturbations follow the drop as the run carried it
+  // out: a triggered failure's time is known only now (the engines agree on
+  // it to far below the windows' resolution; the Simbody run's is taken).
+  const Comparison cmp(model, o, dropTime(model, simbody_trajectory));
+  if (o.perturbations > 0 && std::isnan(cmp.dropTime()))
+    throw UsageError("--perturbations needs a drop: no failure acted in the unperturbed run");
+  const RunMetrics simbody = cmp.evaluate(std::move(simbody_trajectory));
   progressLine("direct");
   const RunMetrics direct_run = cmp.evaluate(simulateDirect(engineModel(model, o, true)));
   const auto& ts = simbody.trajectory;
