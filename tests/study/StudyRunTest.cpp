@@ -99,6 +99,30 @@ TEST_F(StudyRun, TheUnperturbedRunIsThePlainDropOfItsPointAndThePerturbedOnesDif
   EXPECT_NE(records[1].seed, records[2].seed);
 }
 
+TEST_F(StudyRun, AnEnsembleOfATriggeredDropSaysItHasNoTimeToPerturbAt) {
+  // The only failure is an overload trip: when the machine drops is known
+  // only in the run, so the perturbed members cannot be placed at the drop.
+  std::ofstream(dir_ / "trip.xml") << R"(<rotordrop format="1">
+  <gravity x="9.81" y="0"/>
+  <station name="m" mass="1" polar_inertia="0.01" shaft_radius="0.02" spin="100"/>
+  <magnetic_bearing name="amb" station="m" stiffness="1e4" damping="0"/>
+  <failure elements="amb" trigger="channel" channel="amb.force_x" above="4.905" delay="0.002"/>
+  <simulation end_time="0.02" output_interval="1e-4" integrator="dormand-prince" accuracy="1e-8"/>
+</rotordrop>
+)";
+  const auto s = write("<study format=\"1\" model=\"" + (dir_ / "trip.xml").string() +
+                       "\" seed=\"3\">\n<parameter name=\"k\" paths=\"amb.stiffness\" values=\"1e4\"/>\n"
+                       "<ensemble runs=\"2\" body=\"m\"/>\n"
+                       "<metrics names=\"rotor.speed_loss_fraction\"/>\n</study>\n");
+  const auto summary = run(s, "out", 1);
+  EXPECT_EQ(summary.total_runs, 2);
+  const auto r = readRunsTable(s, (dir_ / "out").string());
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(r[0].ok) << r[0].reason;
+  EXPECT_FALSE(r[1].ok);
+  EXPECT_NE(r[1].reason.find("set off by a <failure trigger=...>"), std::string::npos) << r[1].reason;
+}
+
 TEST_F(StudyRun, InvalidAndDivergingPointsAreRecordedWithTheirReasonAndTheOthersComplete) {
   const auto s = write(studyXml(
       "<parameter name=\"step\" paths=\"simulation.step\" values=\"1e-5 1e-3\"/>\n"

@@ -16,15 +16,6 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 // show the first impacts within about 0.1 s and the settled motion after.
 constexpr double kDropWindowLength_s = 0.1;
 
-// The first scheduled failure; a triggered one has no time before the run.
-double firstScheduledFailureTime(const ModelDescription& model) {
-  double earliest = kNaN;
-  for (const auto& failure : model.failures)
-    if (!failure.triggered() && (std::isnan(earliest) || failure.time_s < earliest))
-      earliest = failure.time_s;
-  return earliest;
-}
-
 const char* const kBeforeDrop = "before drop";
 const char* const kDrop = "drop";
 const char* const kAfterDrop = "after drop";
@@ -325,6 +316,14 @@ StationMetrics stationMetrics(const ModelDescription& model, const Trajectory& t
 }
 
 }  // namespace
+
+double firstScheduledFailureTime(const ModelDescription& model) {
+  double earliest = kNaN;
+  for (const auto& failure : model.failures)
+    if (!failure.triggered() && (std::isnan(earliest) || failure.time_s < earliest))
+      earliest = failure.time_s;
+  return earliest;
+}
 
 std::vector<TimeWindow> defaultTimeWindows(double drop_time_s, double end_time_s) {
   if (std::isnan(drop_time_s) || drop_time_s >= end_time_s) return {{"whole run", 0.0, end_time_s}};

@@ -33,13 +33,6 @@ namespace {
 // parameter streams (1, 2) of StudyExpansion.cpp.
 constexpr std::uint64_t kRunStream = 1ULL << 32;
 
-double firstFailureTime(const ModelDescription& m) {
-  double t = std::nan("");
-  for (const auto& f : m.failures)
-    if (std::isnan(t) || f.time_s < t) t = f.time_s;
-  return t;
-}
-
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
@@ -120,8 +113,14 @@ RunRecord runStudyTask(const StudyDescription& study, const RunTask& task, Study
     ModelDescription model = readModelFile(study.model_path, pointOverrides(study, task.point));
     const auto metrics = selectMetrics(model, study.metrics);
     if (task.member > 0) {
-      const double drop_s = firstFailureTime(model);
-      if (std::isnan(drop_s)) throw std::invalid_argument("an ensemble needs a failure (the drop) in the model");
+      const double drop_s = firstScheduledFailureTime(model);
+      if (std::isnan(drop_s))
+        throw std::invalid_argument(
+            model.failures.empty()
+                ? "an ensemble needs a failure (the drop) in the model"
+                : "an ensemble perturbs the state at the drop, and this model's drop is set off by a "
+                  "<failure trigger=...>, whose time only the run knows: give the model a scheduled "
+                  "failure (time=...) to perturb at");
       StatePerturbation p;
       p.time_s = drop_s;
       p.body = study.ensemble.body.empty() ? model.stations.at(0).name : study.ensemble.body;

@@ -38,6 +38,10 @@ std::vector<TimeWindow> defaultTimeWindows(const ModelDescription& model,
 /// can move the drop (for tables whose columns are fixed before the runs).
 std::vector<std::string> possibleWindowLabels(const ModelDescription& model, double end_time_s);
 
+/// The model's first scheduled failure time, NaN without one (a triggered
+/// failure has no time before a run).
+double firstScheduledFailureTime(const ModelDescription& model);
+
 /// When the machine dropped: the earliest failure the run carried out before
 /// its end (Trajectory::failures, scheduled and triggered alike). A
 /// trajectory without failure records (read back from a CSV) falls back to
