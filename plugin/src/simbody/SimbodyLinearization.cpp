@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/LU>
 
@@ -123,35 +124,58 @@ StaticEquilibriumResult solveStaticEquilibrium(const MultibodySystem& system, St
 LinearizedSystem linearize(const MultibodySystem& system, const State& state,
                            const std::vector<GeneralizedCoordinate>& coordinates,
                            const LinearizationOptions& options) {
+  return linearize(system, state, coordinates, {}, options);
+}
+
+LinearizedSystem linearize(const MultibodySystem& system, const State& state,
+                           const std::vector<GeneralizedCoordinate>& coordinates,
+                           const std::vector<ZIndex>& element_states,
+                           const LinearizationOptions& options) {
   const Indices indices = systemIndices(system, state, coordinates);
   const int n = static_cast<int>(coordinates.size());
+  const int m = static_cast<int>(element_states.size());
+  const int size = 2 * n + m;
+  for (const ZIndex z : element_states)
+    if (!z.isValid() || z >= state.getNZ())
+      throw std::invalid_argument("element state " + std::to_string(int(z)) +
+                                  " is not one of the state's " + std::to_string(state.getNZ()) +
+                                  " Z states");
   LinearizedSystem out;
   out.coordinates = coordinates;
-  out.A.resize(2 * n, 2 * n);
+  out.element_states = element_states;
+  out.A.resize(size, size);
   State work = state;
   auto rates = [&](const State& s) {
     system.realize(s, Stage::Acceleration);
-    Eigen::VectorXd x(2 * n);
+    Eigen::VectorXd x(size);
     const Vector& qdot = s.getQDot();
     const Vector& udot = s.getUDot();
     for (int i = 0; i < n; ++i) {
       x[i] = qdot[indices.q[i]];
       x[n + i] = udot[indices.u[i]];
     }
+    if (m > 0) {
+      const Vector& zdot = s.getZDot();
+      for (int k = 0; k < m; ++k) x[2 * n + k] = zdot[element_states[k]];
+    }
     return x;
   };
-  for (int j = 0; j < 2 * n; ++j) {
-    const bool position = j < n;
-    const double h = position ? options.position_step : options.speed_step;
-    Real& variable = position ? work.updQ()[indices.q[j]] : work.updU()[indices.u[j - n]];
-    const Real original = variable;
-    variable = original + h;
+  // Looked up again after each rates() call: realizing may not move the
+  // state's storage, but nothing promises that it does not.
+  auto variable = [&](int j) -> Real& {
+    if (j < n) return work.updQ()[indices.q[j]];
+    if (j < 2 * n) return work.updU()[indices.u[j - n]];
+    return work.updZ()[element_states[j - 2 * n]];
+  };
+  for (int j = 0; j < size; ++j) {
+    const double h = j < n ? options.position_step
+                           : (j < 2 * n ? options.speed_step : options.element_state_step);
+    const Real original = variable(j);
+    variable(j) = original + h;
     const Eigen::VectorXd plus = rates(work);
-    Real& again = position ? work.updQ()[indices.q[j]] : work.updU()[indices.u[j - n]];
-    again = original - h;
+    variable(j) = original - h;
     const Eigen::VectorXd minus = rates(work);
-    Real& restore = position ? work.updQ()[indices.q[j]] : work.updU()[indices.u[j - n]];
-    restore = original;
+    variable(j) = original;
     out.A.col(j) = (plus - minus) / (2 * h);
   }
   return out;

@@ -452,12 +452,17 @@ StaticEquilibriumResult SimbodyRotorModel::findStaticEquilibrium(State& state) c
   if (controlled_magnetic_bearings_.empty())
     return solveStaticEquilibrium(system_, state, equilibriumCoordinates());
   system_.realizeModel(state);
+  return solveStaticEquilibrium(system_, state, equilibriumCoordinates(),
+                                equilibriumElementStates(state));
+}
+
+std::vector<ZIndex> SimbodyRotorModel::equilibriumElementStates(const State& state) const {
   std::vector<ZIndex> element_states;
   for (const auto& amb : controlled_magnetic_bearings_) {
     const std::vector<ZIndex> states = amb.equilibriumStates(state);
     element_states.insert(element_states.end(), states.begin(), states.end());
   }
-  return solveStaticEquilibrium(system_, state, equilibriumCoordinates(), element_states);
+  return element_states;
 }
 
 Trajectory SimbodyRotorModel::emptyTrajectory() const {

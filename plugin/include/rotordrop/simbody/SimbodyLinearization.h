@@ -56,17 +56,33 @@ StaticEquilibriumResult solveStaticEquilibrium(const SimTK::MultibodySystem& sys
 /// gyroscopic coupling) are excluded, and the contacts' friction anchors.
 struct LinearizedSystem {
   Eigen::MatrixXd A;
-  /// Row/column i < n is q of coordinates[i]; n + i is its u.
+  /// Row/column i < n is q of coordinates[i]; n + i is its u; 2n + k (the
+  /// overload with element states) is element_states[k].
   std::vector<GeneralizedCoordinate> coordinates;
+  std::vector<SimTK::ZIndex> element_states;
 };
 
 struct LinearizationOptions {
   double position_step = 1e-9;  // [m or rad]
   double speed_step = 1e-6;     // [m/s or rad/s]
+  /// For the listed Z states; a controlled AMB's are in units of its bias
+  /// current, of order 1 at most, so this is a millionth of their range.
+  double element_state_step = 1e-6;  // [the Z state's unit]
 };
 
 LinearizedSystem linearize(const SimTK::MultibodySystem& system, const SimTK::State& state,
                            const std::vector<GeneralizedCoordinate>& coordinates,
+                           const LinearizationOptions& options = {});
+
+/// The same with element Z states in the state (global indices into
+/// State::getZ(), e.g. SimbodyRotorModel::equilibriumElementStates): x =
+/// [q; u; z] of the n coordinates and the m Z states, A = d[qdot; udot;
+/// zdot]/dx ((2n + m) x (2n + m)) by central differences. The Z states not
+/// listed are held like the other unlisted variables. With an empty list,
+/// exactly the function above (the same A to the last bit).
+LinearizedSystem linearize(const SimTK::MultibodySystem& system, const SimTK::State& state,
+                           const std::vector<GeneralizedCoordinate>& coordinates,
+                           const std::vector<SimTK::ZIndex>& element_states,
                            const LinearizationOptions& options = {});
 
 }  // namespace rotordrop

@@ -71,6 +71,12 @@ class SimbodyRotorModel {
   /// and rates are not included (cyclic coordinates, parameters of a
   /// linearisation).
   std::vector<GeneralizedCoordinate> equilibriumCoordinates() const;
+  /// The elements' Z states the static equilibrium solves for beside those
+  /// coordinates (each controlled AMB's equilibriumStates(), in model order;
+  /// empty without one): the states of the closed loop, which a
+  /// linearisation of it takes too (SimbodyClosedLoopPoles.h). state must be
+  /// realized to at least Stage::Model.
+  std::vector<SimTK::ZIndex> equilibriumElementStates(const SimTK::State& state) const;
 
   /// The lumped stations' bodies (empty for a flexible rotor).
   const std::vector<SimTK::MobilizedBody::Planar>& stations() const { return stations_; }
