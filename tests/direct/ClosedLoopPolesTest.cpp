@@ -177,9 +177,11 @@ TEST(ClosedLoopPoles, FlexibleRotorOnSpringDamperBearingsHasTheModesOfItsAssembl
     for (const auto& pole : computed.poles)
       distance = std::min(distance, std::abs(pole.eigenvalue_1_s - mode.eigenvalue));
     // The two assemble the same equations by different code; they agree to
-    // a few 1e-6 of |lambda| (the residual's cause not pinned down), while a
-    // missing gyroscopic or bearing term moves a pole by percents.
-    EXPECT_LT(distance, 2e-5 * std::abs(mode.eigenvalue))
+    // 6e-10 of |lambda| since the poles' A is balanced before its
+    // eigenvalues (BalancedEigenvalues.h; unbalanced, the QR iteration's
+    // error left a few 1e-6), while a missing gyroscopic or bearing term
+    // moves a pole by percents.
+    EXPECT_LT(distance, 1e-8 * std::abs(mode.eigenvalue))
         << "mode at " << mode.natural_frequency_Hz << " Hz, " << direct::toString(mode.whirl);
     ++compared;
   }

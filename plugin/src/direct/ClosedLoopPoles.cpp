@@ -1,10 +1,10 @@
 #include "rotordrop/direct/ClosedLoopPoles.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "rotordrop/direct/BalancedEigenvalues.h"
 #include "rotordrop/direct/LevitatedLinearisation.h"
 
 namespace rotordrop::direct {
@@ -15,10 +15,10 @@ constexpr double kTwoPi = 6.28318530717958647692;
 
 ClosedLoopPoles closedLoopPoles(const ModelDescription& model, double speed_rad_s) {
   const LevitatedLinearisation linearisation = linearisedLevitatedMachine(model, speed_rad_s);
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(linearisation.state_matrix, false);
-  if (solver.info() != Eigen::Success)
-    throw std::runtime_error("the eigenvalues of the linearised machine did not converge");
-  return closedLoopPolesOf(solver.eigenvalues(), speed_rad_s);
+  // Balanced first: A mixes SI units whose entries span twelve decades, and
+  // unbalanced the QR iteration alone moved the compressor's poles by 1e-5
+  // of |lambda| (BalancedEigenvalues.h).
+  return closedLoopPolesOf(balancedEigenvalues(linearisation.state_matrix), speed_rad_s);
 }
 
 ClosedLoopPoles closedLoopPolesOf(const Eigen::VectorXcd& eigenvalues, double speed_rad_s) {
