@@ -2,7 +2,8 @@
 #   rotordrop_model (XML -> plain structs) -> rotordrop (Simbody plugin)
 #   rotordrop_model -> rotordrop_direct (independent formulation, no Simbody)
 #   rotordrop_direct -> rotordrop: the plugin's modes (SimbodyModes.h) are
-#     classified by the direct layer's modal analysis (never its formulation)
+#     classified by the direct layer's modal analysis, its closed-loop poles
+#     (SimbodyClosedLoopPoles.h) by ClosedLoopPoles.h (never its formulation)
 #   trajectory + model -> rotordrop_analysis (metrics, plots)
 # Sources are globbed per layer so that each layer owns its own folder.
 
