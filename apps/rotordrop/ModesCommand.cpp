@@ -26,6 +26,7 @@
 #include "rotordrop/direct/LoopStabilityMargins.h"
 #include "rotordrop/direct/ModalAnalysis.h"
 #include "rotordrop/model/ModelReader.h"
+#include "rotordrop/simbody/SimbodyClosedLoopPoles.h"
 #include "rotordrop/simbody/SimbodyModes.h"
 
 namespace rotordrop::app {
@@ -126,9 +127,19 @@ the compressor); the table is printed for the design speed:
                          where the grid holds no such crossover (the margin
                          is unbounded there), "unstable" for every margin
                          of an unstable closed loop
+With --engine simbody the poles come from the Simbody plugin instead: its
+system at its own closed-loop static equilibrium, linearised by central
+differences on the lateral and tilt coordinates of the nodes, races and
+housings, their rates and the controllers' Z states (coil currents, and
+integrals where the integral gain is not zero), spin angles and rates held,
+so without the torsion modes and the neutral spin eigenvalues of the direct
+linearisation; the same closed_loop_poles.csv. The stability margins and
+the sensitivity figure need the loops' inputs and outputs, which only the
+direct linearisation has: not computed with --engine simbody (run --engine
+direct for them). --engine both is not offered for such a model.
 Not computed for such a model (they need the machine as M, C, G, K, which a
 controller's states are not): the Campbell diagram, the 1x critical speeds,
-the mode shapes and whirl directions, their figures, --engine simbody/both.
+the mode shapes and whirl directions, their figures.
 Unless --no-plot, the sensitivity figure at the design speed (of a stable
 closed loop): sensitivity.png/.svg/.pdf, |S| [dB] of every loop against
 frequency [Hz] with the zone limits, and its .gp, .dat and .log.
@@ -369,11 +380,11 @@ int unstableCount(const direct::ClosedLoopPoles& poles) {
 /// rotordrop modes for a model with controlled magnetic bearings: the
 /// closed-loop poles, since the controller's states are no K or C.
 int runClosedLoop(const Options& options, const ModelDescription& model) {
-  if (options.engine != "direct")
-    throw UsageError("--engine " + options.engine +
-                     ": the closed-loop poles of a model with a <controlled_magnetic_bearing> come "
-                     "from the direct formulation only (the Simbody plugin has no linearisation of "
-                     "the controllers' states); use --engine direct");
+  if (options.engine == "both")
+    throw UsageError("--engine both: the closed-loop poles of a model with a "
+                     "<controlled_magnetic_bearing> come from one engine at a time; use --engine "
+                     "direct (poles and stability margins) or --engine simbody (poles)");
+  const bool use_simbody = options.engine == "simbody";
   const double design_speed_rad_s =
       model.rotors.empty() ? (model.stations.empty() ? 0.0 : model.stations[0].initial_spin_rad_s)
                            : model.rotors[0].initial_spin_rad_s;
@@ -399,17 +410,24 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
   out << "model '" << model.title << "': " << model.controlled_magnetic_bearings.size()
       << " controlled magnetic bearing(s):";
   for (const auto& amb : model.controlled_magnetic_bearings) out << ' ' << amb.name;
-  out << "\nthe closed loop is analysed (direct formulation linearised about the levitated static "
-         "equilibrium, controller states included, no unbalance).\n"
-         "not computed for controlled AMBs: the Campbell diagram, the 1x critical speeds, the mode "
+  out << (use_simbody
+              ? "\nthe closed loop is analysed (Simbody plugin linearised about its levitated static "
+                "equilibrium, controller states included, spin angles and rates held, no unbalance; "
+                "the stability margins are the direct engine's only: not computed).\n"
+              : "\nthe closed loop is analysed (direct formulation linearised about the levitated "
+                "static equilibrium, controller states included, no unbalance).\n")
+      << "not computed for controlled AMBs: the Campbell diagram, the 1x critical speeds, the mode "
          "shapes and whirl directions and their figures (they need the machine as M, C, G, K; a "
          "controller's integrals and coil currents are not; docs/modes.md).\n";
 
   std::vector<direct::ClosedLoopPoles> results;
   {
+    std::unique_ptr<SimbodyClosedLoopModel> simbody;
+    if (use_simbody) simbody = std::make_unique<SimbodyClosedLoopModel>(model);
     ProgressBar progress("closed-loop poles");
     for (std::size_t i = 0; i < speeds_rad_s.size(); ++i) {
-      results.push_back(direct::closedLoopPoles(model, speeds_rad_s[i]));
+      results.push_back(use_simbody ? simbody->poles(speeds_rad_s[i])
+                                    : direct::closedLoopPoles(model, speeds_rad_s[i]));
       progress.updateCount(static_cast<int>(i + 1), static_cast<int>(speeds_rad_s.size()), "speeds");
     }
     progress.finish();
@@ -447,9 +465,11 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
   // asks for them: each is a linearisation, a Schur form and a triangular
   // solve per loop and frequency, about a second on the compressor, too
   // much for the default 31 speeds.
-  const std::size_t margin_speeds = options.speeds.given ? speeds_rad_s.size() : 1;
+  // They need the loops' inputs and outputs, which only the direct
+  // linearisation has (LevitatedLinearisation.h).
+  const std::size_t margin_speeds = use_simbody ? 0 : options.speeds.given ? speeds_rad_s.size() : 1;
   std::vector<direct::StabilityMargins> margins;
-  {
+  if (margin_speeds > 0) {
     ProgressBar progress("stability margins");
     for (std::size_t i = 0; i < margin_speeds; ++i) {
       margins.push_back(direct::loopStabilityMargins(model, speeds_rad_s[i]));
@@ -457,7 +477,7 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
     }
     progress.finish();
   }
-  printStabilityMargins(out, margins.front());
+  if (!margins.empty()) printStabilityMargins(out, margins.front());
   if (margins.size() > 1) {
     out << "  over the speeds (stability_margins.csv has every loop at every speed): the smallest of "
            "any loop at each\n"
@@ -485,7 +505,8 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
   }
 
   StagingFolder staging(out_dir, kModesFiles);
-  writeStabilityMarginsCsv((staging.path() / "stability_margins.csv").string(), margins);
+  if (!margins.empty())
+    writeStabilityMarginsCsv((staging.path() / "stability_margins.csv").string(), margins);
   {
     std::ofstream csv(staging.path() / "closed_loop_poles.csv");
     csv << "speed [rpm],pole,natural_frequency [Hz],damped_frequency [Hz],damping_ratio,stable,"
@@ -504,7 +525,7 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
   // The sensitivity figure at the design speed; an unstable closed loop has
   // no steady sensitivity, and is not an error of the figure.
   std::string figure_error;
-  const bool draw = options.plot && margins.front().closed_loop_stable;
+  const bool draw = options.plot && !margins.empty() && margins.front().closed_loop_stable;
   if (draw) {
     try {
       drawSensitivityFigure(staging.path().string(), model.title, margins.front());
@@ -517,9 +538,12 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
     }
   }
   staging.install();
-  out << "\nresults: " << out_dir.string() << "/{closed_loop_poles.csv,stability_margins.csv}\n";
+  if (margins.empty())
+    out << "\nresults: " << out_dir.string() << "/closed_loop_poles.csv (from the Simbody plugin)\n";
+  else
+    out << "\nresults: " << out_dir.string() << "/{closed_loop_poles.csv,stability_margins.csv}\n";
   if (draw && figure_error.empty()) out << "figure: " << out_dir.string() << "/sensitivity.{png,svg,pdf}\n";
-  if (options.plot && !margins.front().closed_loop_stable)
+  if (options.plot && !margins.empty() && !margins.front().closed_loop_stable)
     out << "sensitivity figure not drawn: the closed loop is unstable at the design speed\n";
   if (!figure_error.empty()) {
     std::cerr << "rotordrop modes: figure not drawn: " << figure_error << "\nthe numeric results are in "
@@ -671,7 +695,10 @@ std::function<int()> setupModes(CLI::App& app) {
                  "simbody: the Simbody plugin's linearisation;\n"
                  "both: direct's results, and the two compared at\n"
                  "the design speed (exit status 3 if they differ by\n"
-                 "more than --tolerance)")
+                 "more than --tolerance). With a\n"
+                 "<controlled_magnetic_bearing>: direct gives the\n"
+                 "closed-loop poles and stability margins, simbody\n"
+                 "the poles only, both is refused")
       ->check(CLI::IsMember({"direct", "simbody", "both"}))
       ->type_name("NAME");
   app.add_option("--tolerance", options->tolerance,

@@ -97,17 +97,53 @@ TEST(ModesClosedLoop, HelpSaysWhatAControlledAmbModelGetsAndWhatNot) {
   EXPECT_EQ(help.exit_code, 0);
   for (const char* text : {"<controlled_magnetic_bearing>", "closed-loop poles", "central differences",
                            "levitated static equilibrium", "closed_loop_poles.csv", "stable (1/0)",
-                           "Not computed for such a model", "--engine simbody/both",
+                           "Not computed for such a model", "With --engine simbody the poles come",
+                           "not computed with --engine simbody",
                            "stability_margins.csv", "ISO 14839-3", "gain_reduction_margin [dB]",
                            "S = 1/(1+L)"})
     EXPECT_NE(help.output.find(text), std::string::npos) << text << "\n" << help.output;
 }
 
-TEST(ModesClosedLoop, SimbodyEngineIsAUsageErrorThatNamesTheDirectOne) {
-  const Outcome run = runApp("modes " + kModels + "/compressor/drop_controlled_ambs.xml --engine simbody --out " +
-                             scratch("modes_closed_loop_simbody").string());
+TEST(ModesClosedLoop, SimbodyEngineWritesThePluginsPolesAndNoMargins) {
+  const fs::path out = scratch("modes_closed_loop_simbody");
+  const Outcome run = runApp("modes " + kModels + "/compressor/drop_controlled_ambs.xml --engine simbody "
+                                 "--speeds 0:12000:2 --out " + out.string(),
+                             Streams::Both);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* text : {"Simbody plugin linearised about its levitated static equilibrium",
+                           "closed-loop poles at the design speed 12000 rpm", "the closed loop is STABLE",
+                           "closed_loop_poles.csv (from the Simbody plugin)"})
+    EXPECT_NE(run.output.find(text), std::string::npos) << text << "\n" << run.output;
+  EXPECT_EQ(run.output.find("stability margins at"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out / "stability_margins.csv"));
+  EXPECT_FALSE(fs::exists(out / "sensitivity.png"));
+
+  std::ifstream csv(out / "closed_loop_poles.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "speed [rpm],pole,natural_frequency [Hz],damped_frequency [Hz],damping_ratio,stable,"
+            "eigenvalue_real [1/s],eigenvalue_imag [1/s]");
+  int at_design = 0, at_rest = 0;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    ASSERT_EQ(fields.size(), 8u) << line;
+    EXPECT_EQ(fields[5], "1") << line;  // the shipped loop is stable
+    (std::stod(fields[0]) == 12000 ? at_design : at_rest) += 1;
+  }
+  // The design speed twice (first and last of the list), and rest once.
+  EXPECT_GT(at_rest, 10);
+  EXPECT_GT(at_design, 2 * 10);
+}
+
+TEST(ModesClosedLoop, BothEnginesIsAUsageErrorThatNamesTheOthers) {
+  const Outcome run = runApp("modes " + kModels + "/compressor/drop_controlled_ambs.xml --engine both --out " +
+                             scratch("modes_closed_loop_both").string());
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.output.find("--engine direct"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--engine simbody"), std::string::npos) << run.output;
 }
 
 }  // namespace
