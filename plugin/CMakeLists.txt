@@ -46,6 +46,10 @@ install(FILES ${ROTORDROP_GENERATED_INCLUDE_DIR}/rotordrop/simbody/SimbodyBuildF
 
 rotordrop_layer(rotordrop_direct direct)
 target_link_libraries(rotordrop_direct PUBLIC rotordrop_model Eigen3::Eigen)
+# Balancing before eigenvalues (BalancedEigenvalues.h) is LAPACK's dgebal;
+# LAPACK comes with Simbody's package (libsimbody-dev depends on liblapack-dev).
+find_package(LAPACK REQUIRED)
+target_link_libraries(rotordrop_direct PRIVATE LAPACK::LAPACK)
 
 rotordrop_layer(rotordrop_analysis analysis)
 # The modes' results and figures (ModalResults.h) take the direct layer's modal types.

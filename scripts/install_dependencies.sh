@@ -3,7 +3,7 @@
 # Runs as root (or through sudo when available). Arguments name further
 # packages a script needs (scripts/run_fuzz.sh: clang and libFuzzer).
 set -euo pipefail
-packages=(build-essential cmake libsimbody-dev libeigen3-dev libtinyxml2-dev
+packages=(build-essential cmake libsimbody-dev liblapack-dev libeigen3-dev libtinyxml2-dev
           libgtest-dev libbenchmark-dev gnuplot-nox libxml2-utils nlohmann-json3-dev
           libcli11-dev xvfb xauth libopenmpi-dev openmpi-bin "$@")
 missing=()

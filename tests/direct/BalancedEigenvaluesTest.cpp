@@ -60,7 +60,7 @@ TEST(BalancedEigenvalues, BadlyScaledMatrixGivesBackTheEigenvaluesOfItsUnscaledF
   }
 }
 
-TEST(BalancedEigenvalues, ScalesArePowersOfTwoThatEvenOutRowsAndColumns) {
+TEST(BalancedEigenvalues, ScalesArePowersOfTwoThatShrinkTheMatrixNorm) {
   const Scaled scaled = badlyScaled();
   const Eigen::VectorXd d = direct::balancingScales(scaled.matrix);
   for (int i = 0; i < d.size(); ++i) {
@@ -68,21 +68,11 @@ TEST(BalancedEigenvalues, ScalesArePowersOfTwoThatEvenOutRowsAndColumns) {
     EXPECT_EQ(std::frexp(d[i], &exponent), 0.5) << i;  // exactly a power of two
   }
   const Eigen::MatrixXd balanced = d.cwiseInverse().asDiagonal() * scaled.matrix * d.asDiagonal();
-  // The ratio of a row's off-diagonal norm to its column's. Row 0's column
-  // is zero below the diagonal (T is triangular there): no scaling can
-  // change the ratio, and it is left alone.
-  auto ratio = [](const Eigen::MatrixXd& a, int i) {
-    const double row = a.row(i).lpNorm<1>() - std::abs(a(i, i));
-    const double column = a.col(i).lpNorm<1>() - std::abs(a(i, i));
-    return std::max(row, column) / std::min(row, column);
-  };
-  double worst_before = 0;
-  for (int i = 1; i < d.size(); ++i) worst_before = std::max(worst_before, ratio(scaled.matrix, i));
-  EXPECT_GT(worst_before, 1e6);
-  // After, each is within a small factor (scaling by the radix 2 would no
-  // longer lower their sum by 5 %).
-  for (int i = 1; i < d.size(); ++i) EXPECT_LT(ratio(balanced, i), 16.0) << i;
-  EXPECT_EQ(d[0], 1.0);
+  // What balancing is for: the QR iteration's backward error is eps times
+  // the norm, which the similarity brings from the scales' 1e12 spread down
+  // toward the unscaled matrix's (entries of order one to 30).
+  EXPECT_GT(scaled.matrix.norm(), 1e6);
+  EXPECT_LT(balanced.norm(), 1e3) << balanced;
 }
 
 TEST(BalancedEigenvalues, AlreadyBalancedMatrixIsLeftAsItIs) {

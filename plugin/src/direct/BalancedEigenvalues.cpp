@@ -1,46 +1,26 @@
 #include "rotordrop/direct/BalancedEigenvalues.h"
 
 #include <Eigen/Eigenvalues>
-#include <cmath>
 #include <stdexcept>
+#include <string>
+
+// LAPACK's balancing (reference LAPACK, linked through LAPACK::LAPACK).
+extern "C" void dgebal_(const char* job, const int* n, double* a, const int* lda, int* ilo,
+                        int* ihi, double* scale, int* info);
 
 namespace rotordrop::direct {
 
 Eigen::VectorXd balancingScales(const Eigen::MatrixXd& matrix) {
-  const Eigen::Index n = matrix.rows();
-  if (matrix.cols() != n) throw std::invalid_argument("balancing needs a square matrix");
-  Eigen::MatrixXd a = matrix;
+  if (matrix.cols() != matrix.rows()) throw std::invalid_argument("balancing needs a square matrix");
+  const int n = static_cast<int>(matrix.rows());
   Eigen::VectorXd scales = Eigen::VectorXd::Ones(n);
-  // Powers of the radix 2, so that scaling is exact.
-  constexpr double kRadix = 2, kRadixSquared = kRadix * kRadix;
-  bool balanced = false;
-  // Each pass scales a row and its column only if that lowers their norm
-  // sum by 5 % or more, so the sweep ends (a bounded number of passes in
-  // practice; the cap is a guard).
-  for (int pass = 0; !balanced && pass < 1000; ++pass) {
-    balanced = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double column = a.col(i).lpNorm<1>() - std::abs(a(i, i));
-      const double row = a.row(i).lpNorm<1>() - std::abs(a(i, i));
-      if (column == 0 || row == 0) continue;
-      double c = column, f = 1;
-      const double sum = column + row;
-      while (c < row / kRadix) {
-        f *= kRadix;
-        c *= kRadixSquared;
-      }
-      while (c >= row * kRadix) {
-        f /= kRadix;
-        c /= kRadixSquared;
-      }
-      if ((c + row) / f < 0.95 * sum) {
-        balanced = false;
-        scales[i] *= f;
-        a.row(i) /= f;
-        a.col(i) *= f;
-      }
-    }
-  }
+  if (n == 0) return scales;
+  // Eigen's default storage is column-major, as LAPACK expects. Job 'S':
+  // scaling only, so that D stays a diagonal similarity (no permutation).
+  Eigen::MatrixXd a = matrix;
+  int ilo = 0, ihi = 0, info = 0;
+  dgebal_("S", &n, a.data(), &n, &ilo, &ihi, scales.data(), &info);
+  if (info != 0) throw std::runtime_error("LAPACK dgebal failed (info " + std::to_string(info) + ")");
   return scales;
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "rotordrop/direct/BalancedEigenvalues.h"
 #include "rotordrop/direct/ClosedLoopPoles.h"
 
 namespace rotordrop::direct {
@@ -20,35 +21,6 @@ constexpr double kPi = 3.14159265358979323846;
 // a log grid of a few hundred points per decade resolves: its damped
 // frequency and a few points about it join the grid.
 constexpr double kLightlyDamped = 0.2;
-
-/// Balances a in place by a diagonal similarity a <- D^-1 a D with powers
-/// of 2 (exact), so that each state's row and column have norms of one
-/// size (Parlett and Reinsch 1969, as LAPACK's gebal scales); returns D.
-/// The linearised machine's entries span twenty orders of magnitude
-/// (metres against amperes, a stiff shaft against a slow integral), and an
-/// orthogonal reduction's error of eps |a| would swamp its small ones.
-Eigen::VectorXd balance(Eigen::MatrixXd& a) {
-  const Eigen::Index n = a.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  for (bool done = false; !done;) {
-    done = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double column = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
-      const double row = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
-      if (!(column > 0) || !(row > 0)) continue;
-      double f = 1, c = column;
-      while (c < row / 2) f *= 2, c *= 4;
-      while (c > row * 2) f /= 2, c /= 4;
-      if ((c + row) / f < 0.95 * (column + row)) {
-        done = false;
-        d[i] *= f;
-        a.row(i) /= f;
-        a.col(i) *= f;
-      }
-    }
-  }
-  return d;
-}
 
 /// Root of a function with opposite signs at two frequencies, by bisection
 /// in log f (the crossings of a loop's response spread evenly in log f).
@@ -203,8 +175,12 @@ LoopMargins loopMargins(const LoopFrequencyResponse& response, int l, const std:
 LoopFrequencyResponse::LoopFrequencyResponse(LevitatedLinearisation linearisation)
     : linearisation_(std::move(linearisation)) {
   // A = D A' D^-1 balanced, A' = U R U^*: C (s - A)^-1 B = (C D U) (s - R)^-1 (U^* D^-1 B).
-  Eigen::MatrixXd balanced = linearisation_.state_matrix;
-  const Eigen::VectorXd d = balance(balanced);
+  // Balanced first (BalancedEigenvalues.h): the entries span twenty orders
+  // of magnitude, and an orthogonal reduction's error of eps |A| would
+  // swamp the small ones.
+  const Eigen::VectorXd d = balancingScales(linearisation_.state_matrix);
+  const Eigen::MatrixXd balanced =
+      d.cwiseInverse().asDiagonal() * linearisation_.state_matrix * d.asDiagonal();
   const Eigen::ComplexSchur<Eigen::MatrixXcd> schur(balanced.cast<std::complex<double>>());
   if (schur.info() != Eigen::Success)
     throw std::runtime_error("the Schur form of the linearised machine did not converge");
@@ -240,13 +216,9 @@ std::complex<double> LoopFrequencyResponse::sensitivity(int l, double frequency_
 }
 
 Eigen::VectorXcd LoopFrequencyResponse::openLoopEigenvalues(int l) const {
-  Eigen::MatrixXd open = linearisation_.state_matrix -
-                         linearisation_.input_matrix.col(l) * linearisation_.output_matrix.row(l);
-  balance(open);  // a similarity: the same eigenvalues, found more accurately
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(open, false);
-  if (solver.info() != Eigen::Success)
-    throw std::runtime_error("the eigenvalues of the opened loop did not converge");
-  return solver.eigenvalues();
+  const Eigen::MatrixXd open = linearisation_.state_matrix -
+                               linearisation_.input_matrix.col(l) * linearisation_.output_matrix.row(l);
+  return balancedEigenvalues(open);
 }
 
 char sensitivityZone(double peak_sensitivity) {
