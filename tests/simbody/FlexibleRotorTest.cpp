@@ -64,7 +64,7 @@ TEST(RotorNodeBody, CoordinatesAreLateralPositionTiltsAndSpin) {
   node.setQ(state, RotorNodeBody::Spin, spin);
   node.setU(state, RotorNodeBody::Spin, 100);
   bench.system.realize(state, Stage::Velocity);
-  EXPECT_EQ(bench.matter.getNumBodies(), 5);  // Ground + 3 massless + the node
+  EXPECT_EQ(bench.matter.getNumBodies(), 2);  // Ground and the node (one body)
   EXPECT_EQ(state.getNQ(), 5);
   const MobilizedBody& body = node.body();
   const Vec3 origin = body.getBodyOriginLocation(state);

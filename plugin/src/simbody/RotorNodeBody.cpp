@@ -1,5 +1,7 @@
 #include "rotordrop/simbody/RotorNodeBody.h"
 
+#include "rotordrop/simbody/NodeMobilizer.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -40,26 +42,39 @@ const Rotation& quarterTurnAboutZ() {
 }  // namespace
 
 RotorNodeBody::RotorNodeBody(MobilizedBody& housing, double position_m,
-                             const NodeMassProperties& mass_properties, const std::string& name)
-    : name_(name), position_m_(position_m) {
+                             const NodeMassProperties& mass_properties, const std::string& name,
+                             Realisation realisation)
+    : name_(name), position_m_(position_m), realisation_(realisation) {
   const Body::Rigid node = nodeBody(mass_properties, name);
-  x_ = MobilizedBody::Slider(housing, Transform(Vec3(0, 0, position_m)), Body::Massless(),
-                             Transform());
-  y_ = MobilizedBody::Slider(x_, Transform(quarterTurnAboutZ()), Body::Massless(),
-                             Transform(quarterTurnAboutZ()));
-  tilt_ = MobilizedBody::Universal(y_, Transform(), Body::Massless(), Transform());
-  spin_ = MobilizedBody::Pin(tilt_, Transform(), node, Transform());
+  const Transform on_axis(Vec3(0, 0, position_m));
+  if (realisation == Realisation::SingleBody) {
+    body_ = NodeMobilizer(housing, on_axis, node, Transform());
+    return;
+  }
+  MobilizedBody::Slider x(housing, on_axis, Body::Massless(), Transform());
+  MobilizedBody::Slider y(x, Transform(quarterTurnAboutZ()), Body::Massless(),
+                          Transform(quarterTurnAboutZ()));
+  tilt_ = MobilizedBody::Universal(y, Transform(), Body::Massless(), Transform());
+  body_ = MobilizedBody::Pin(tilt_, Transform(), node, Transform());
+  x_ = x;
+  y_ = y;
 }
 
 const MobilizedBody& RotorNodeBody::mobilizer(Dof dof) const {
+  if (realisation_ == Realisation::SingleBody) return body_;
   switch (dof) {
     case X: return x_;
     case Y: return y_;
     case Tilt1:
     case Tilt2: return tilt_;
-    case Spin: return spin_;
+    case Spin: return body_;
   }
   throw std::invalid_argument("RotorNodeBody: unknown degree of freedom");
+}
+
+int RotorNodeBody::coordinateIndex(Dof dof) const {
+  if (realisation_ == Realisation::SingleBody) return dof;
+  return dof == Tilt2 ? 1 : 0;
 }
 
 GeneralizedCoordinate RotorNodeBody::coordinate(Dof dof) const {
@@ -86,9 +101,9 @@ Vec2 RotorNodeBody::getLateralPosition(const State& state) const {
 }
 
 double RotorNodeBody::getSpinRate(const State& state) const {
-  const MobilizedBody& housing = x_.getParentMobilizedBody();
-  const Vec3 relative = spin_.getBodyAngularVelocity(state) - housing.getBodyAngularVelocity(state);
-  return ~relative * Vec3(spin_.getBodyRotation(state).z());
+  const MobilizedBody& housing = mobilizer(X).getParentMobilizedBody();
+  const Vec3 relative = body_.getBodyAngularVelocity(state) - housing.getBodyAngularVelocity(state);
+  return ~relative * Vec3(body_.getBodyRotation(state).z());
 }
 
 }  // namespace rotordrop

@@ -120,7 +120,9 @@ void SimbodyRotorModel::addHousings() {
     p.diametral_inertia_kg_m2 = housing.diametral_inertia_kg_m2;
     // Any valid polar inertia: the spin is prescribed, so it never acts.
     p.polar_inertia_kg_m2 = housing.diametral_inertia_kg_m2;
-    housings_.emplace_back(matter_.updGround(), housing.position_m, p, housing.name);
+    // The chain, whose spin pin alone can be prescribed (RotorNodeBody.h).
+    housings_.emplace_back(matter_.updGround(), housing.position_m, p, housing.name,
+                           RotorNodeBody::Realisation::Chain);
     Motion::Steady(housings_.back().updBody(), 0);
   }
 }

@@ -42,7 +42,8 @@ class ElementFailureHandler : public SimTK::ScheduledEventHandler {
 /// At time_s, shifts a body's lateral coordinates by (dx, dy) without touching
 /// its velocity: for a MobilizedBody::Planar its q[1], q[2]; in general the
 /// coordinate q[x_q] of x_body and q[y_q] of y_body (a flexible rotor's node
-/// has its x and y on two sliders, see RotorNodeBody.h).
+/// has its x and y as q[0], q[1] of one body, or on two sliders in the chain
+/// realisation, see RotorNodeBody.h).
 class StatePerturbationHandler : public SimTK::ScheduledEventHandler {
  public:
   StatePerturbationHandler(double time_s, const SimTK::MobilizedBody::Planar& body,

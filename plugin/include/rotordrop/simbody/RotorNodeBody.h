@@ -46,28 +46,32 @@ struct NodeMassProperties {
 /// (RotorDescription.h), and the body's z axis in the housing is
 /// (sin theta_y, -sin theta_x cos theta_y, cos theta_x cos theta_y).
 ///
-/// Realisation: a chain of built-in mobilizers from the housing,
-///   Slider (x) -> Slider (y) -> Universal (theta_x, theta_y) -> Pin (spin),
-/// the three intermediate bodies Body::Massless (Simbody accepts massless
-/// bodies that are not terminal: their articulated inertia is the node's),
-/// the mobilizer frame of the first slider at z = position on the housing
-/// axis. Why a composition and not one mobilizer:
+/// Realisation (Realisation::SingleBody, the default): one mobilized body, a
+/// MobilizedBody::Custom with these exact kinematics (NodeMobilizer.h), its
+/// mobilizer frame F at z = position on the housing axis. Why one body:
+/// Simbody's cost per evaluation is realising mobilized bodies (their
+/// kinematics and articulated-body inertias), and the obvious composition of
+/// built-ins, Slider (x) -> Slider (y) -> Universal (theta_x, theta_y) ->
+/// Pin (spin) with three massless intermediate bodies, takes four bodies per
+/// node. The single body keeps what made the composition attractive:
 ///  - the q are exactly the node coordinates the beam theory and the direct
-///    engine use (no Euler-angle or quaternion conversion, no kinematic
-///    coupling matrix: qdot = u throughout), so the static solver and the
-///    linearisation work on them directly, and spin is a cyclic coordinate of
-///    its own that can be dropped from a linearisation;
-///  - a Bushing or Free mobilizer has six DOF (axial translation would need a
-///    constraint or a stiff spring, a needlessly stiff mode) and Euler or
-///    quaternion rotation coordinates whose spin is mixed with the tilts;
-///  - a Gimbal gives the same angles but u = angular velocity, so the spin
-///    rate is not a u of its own;
-///  - a MobilizedBody::Custom would mean writing and testing the mobilizer
-///    kinematics and its derivatives by hand for what built-ins already do.
-/// The cost is four mobilized bodies per node, which Simbody's O(n)
-/// articulated-body algorithm handles without a dense mass matrix. The
-/// Universal is singular only at theta_y = 90 degrees, far beyond any shaft
-/// slope.
+///    engine use (no Euler-angle or quaternion conversion, qdot = u
+///    throughout), so the static solver and the linearisation work on them
+///    directly, and spin is a cyclic coordinate of its own that can be
+///    dropped from a linearisation;
+///  - no built-in has them: a Bushing or Free mobilizer has six DOF (axial
+///    translation would need a constraint or a stiff spring) and Euler or
+///    quaternion rotation coordinates whose spin is mixed with the tilts; a
+///    Gimbal gives the same angles but u = angular velocity, so the spin rate
+///    is not a u of its own.
+/// Its cost is H and HDot written out by hand; they are tested against
+/// differentiated transforms and against the chain, which stays available
+/// (Realisation::Chain) as the reference, and for a housing, whose spin is
+/// locked by prescribing the chain's Pin (a Motion on the single body would
+/// prescribe all five mobilities). The measured gain is in
+/// docs/performance.md ("Simbody plugin: one body per node"). Either way the
+/// kinematics are singular only at theta_y = 90 degrees, far beyond any
+/// shaft slope.
 ///
 /// Mass properties: mass m, mass centre at e (cos phase, sin phase, 0) with
 /// e = unbalance / m in the body x-y plane, central inertia
@@ -77,24 +81,30 @@ class RotorNodeBody {
  public:
   enum Dof { X = 0, Y = 1, Tilt1 = 2, Tilt2 = 3, Spin = 4 };
   static constexpr int kDofCount = 5;
+  /// How the five DOF are built (see the class comment).
+  enum class Realisation { SingleBody, Chain };
 
   RotorNodeBody() = default;
-  /// Adds the node's bodies to the housing's matter subsystem. name labels
-  /// the coordinates. Throws std::invalid_argument for a non-positive mass or
-  /// diametral inertia, or a polar inertia above twice the diametral one
-  /// (not a rigid body).
+  /// Adds the node's body (or bodies) to the housing's matter subsystem. name
+  /// labels the coordinates. Throws std::invalid_argument for a non-positive
+  /// mass or diametral inertia, or a polar inertia above twice the diametral
+  /// one (not a rigid body).
   RotorNodeBody(SimTK::MobilizedBody& housing, double position_m,
-                const NodeMassProperties& mass_properties, const std::string& name);
+                const NodeMassProperties& mass_properties, const std::string& name,
+                Realisation realisation = Realisation::SingleBody);
 
-  /// The node body (the spin pin's outboard body).
-  const SimTK::MobilizedBody::Pin& body() const { return spin_; }
-  SimTK::MobilizedBody::Pin& updBody() { return spin_; }
+  /// The node body (the chain's: the spin pin's outboard body).
+  const SimTK::MobilizedBody& body() const { return body_; }
+  /// For a prescribed Motion: with the chain it prescribes the spin only,
+  /// with the single body all five mobilities.
+  SimTK::MobilizedBody& updBody() { return body_; }
   double position_m() const { return position_m_; }
   const std::string& name() const { return name_; }
+  Realisation realisation() const { return realisation_; }
 
   /// The mobilized body and its q index carrying a DOF.
   const SimTK::MobilizedBody& mobilizer(Dof dof) const;
-  int coordinateIndex(Dof dof) const { return dof == Tilt2 ? 1 : 0; }
+  int coordinateIndex(Dof dof) const;
   GeneralizedCoordinate coordinate(Dof dof) const;
 
   double getQ(const SimTK::State& state, Dof dof) const;
@@ -111,9 +121,11 @@ class RotorNodeBody {
  private:
   std::string name_;
   double position_m_ = 0;
+  Realisation realisation_ = Realisation::SingleBody;
+  SimTK::MobilizedBody body_;
+  // The chain's intermediate (massless) bodies; empty for the single body.
   SimTK::MobilizedBody::Slider x_, y_;
   SimTK::MobilizedBody::Universal tilt_;
-  SimTK::MobilizedBody::Pin spin_;
 };
 
 }  // namespace rotordrop
