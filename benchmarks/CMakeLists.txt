@@ -4,6 +4,7 @@
 #   rotordrop_sensitivity     the perturbation study of docs/sensitivity.md
 #   rotordrop_output_interval_benchmark  cost against the output interval (docs/performance.md)
 #   rotordrop_flexible_benchmark  cost of a flexible rotor against its node count (docs/performance.md)
+#   rotordrop_node_body_benchmark one Simbody evaluation, rotor nodes as one body against the chain
 add_executable(rotordrop_benchmark PaperCasesBenchmark.cpp)
 target_link_libraries(rotordrop_benchmark PRIVATE rotordrop rotordrop_direct)
 target_compile_definitions(rotordrop_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
@@ -31,6 +32,11 @@ add_executable(rotordrop_flexible_benchmark FlexibleRotorBenchmark.cpp)
 target_link_libraries(rotordrop_flexible_benchmark PRIVATE rotordrop rotordrop_direct)
 target_compile_definitions(rotordrop_flexible_benchmark PRIVATE ROTORDROP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(rotordrop_flexible_benchmark PRIVATE -Wall -Wextra)
+
+# One Simbody evaluation of a flexible rotor: node bodies as one body or the chain (docs/performance.md).
+add_executable(rotordrop_node_body_benchmark NodeBodyBenchmark.cpp)
+target_link_libraries(rotordrop_node_body_benchmark PRIVATE rotordrop)
+target_compile_options(rotordrop_node_body_benchmark PRIVATE -Wall -Wextra)
 
 # Study throughput, runs/s with 1 and 2 threads, both engines (docs/performance.md).
 add_executable(rotordrop_study_benchmark StudyThroughputBenchmark.cpp)

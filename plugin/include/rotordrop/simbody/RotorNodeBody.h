@@ -68,8 +68,10 @@ struct NodeMassProperties {
 /// differentiated transforms and against the chain, which stays available
 /// (Realisation::Chain) as the reference, and for a housing, whose spin is
 /// locked by prescribing the chain's Pin (a Motion on the single body would
-/// prescribe all five mobilities). The measured gain is in
-/// docs/performance.md ("Simbody plugin: one body per node"). Either way the
+/// prescribe all five mobilities). Measured (docs/performance.md, "one
+/// mobilized body per node"): 1.1-1.4x faster per evaluation, not the 4x of
+/// the body count, as the 5-DOF body factorises a 5x5 articulated-inertia
+/// block and Simbody forms its H one virtual call per column. Either way the
 /// kinematics are singular only at theta_y = 90 degrees, far beyond any
 /// shaft slope.
 ///
