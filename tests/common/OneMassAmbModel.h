@@ -22,23 +22,40 @@ struct OneMassAmb {
   double current_limit_A = 4;
 };
 
-inline std::string oneMassAmbModel(const OneMassAmb& a, double gravity_x, double gravity_y,
-                                   const std::string& bearing_extra, const std::string& elements,
-                                   double end_time_s, double interval_s) {
+/// The PID's attributes of a.
+inline std::string pidAttributes(const OneMassAmb& a) {
+  auto n = [](double v) { return std::to_string(v); };
+  return "proportional_gain=\"" + n(a.kp) + "\" integral_gain=\"" + n(a.kI) +
+         "\" derivative_gain=\"" + n(a.kd) + "\"";
+}
+
+/// The machine with the controller's attributes given (a transfer
+/// function's controller=, numerator=, denominator=; or pidAttributes(a)).
+inline std::string oneMassAmbModelWithController(const OneMassAmb& a, const std::string& controller,
+                                                 double gravity_x, double gravity_y,
+                                                 const std::string& bearing_extra,
+                                                 const std::string& elements, double end_time_s,
+                                                 double interval_s) {
   auto n = [](double v) { return std::to_string(v); };
   return R"(<rotordrop format="1" title="one mass on a controlled AMB">
   <gravity x=")" + n(gravity_x) + R"(" y=")" + n(gravity_y) + R"("/>
   <station name="m" mass=")" + n(a.mass_kg) + R"(" polar_inertia="0.02" shaft_radius="20 mm"/>
   <controlled_magnetic_bearing name="amb" station="m" law="linearised" current_stiffness=")" + n(a.ki) +
-         R"(" position_stiffness=")" + n(a.ks) + R"(" bias_current=")" + n(a.i0) +
-         R"(" proportional_gain=")" + n(a.kp) + R"(" integral_gain=")" + n(a.kI) +
-         R"(" derivative_gain=")" + n(a.kd) + R"(" current_limit=")" + n(a.current_limit_A) +
+         R"(" position_stiffness=")" + n(a.ks) + R"(" bias_current=")" + n(a.i0) + R"(" )" +
+         controller + R"( current_limit=")" + n(a.current_limit_A) +
          R"(" amplifier_time_constant=")" + n(a.tau_amplifier_s) + R"(" coil_time_constant=")" +
          n(a.tau_coil_s) + R"(" )" + bearing_extra + R"(/>
   )" + elements + R"(
   <simulation end_time=")" + n(end_time_s) + R"(" output_interval=")" + n(interval_s) +
          R"(" integrator="dormand-prince" accuracy="1e-10"/>
 </rotordrop>)";
+}
+
+inline std::string oneMassAmbModel(const OneMassAmb& a, double gravity_x, double gravity_y,
+                                   const std::string& bearing_extra, const std::string& elements,
+                                   double end_time_s, double interval_s) {
+  return oneMassAmbModelWithController(a, pidAttributes(a), gravity_x, gravity_y, bearing_extra,
+                                       elements, end_time_s, interval_s);
 }
 
 /// The value of a channel ("amb.control_current_x") in one sample.

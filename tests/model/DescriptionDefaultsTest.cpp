@@ -39,8 +39,9 @@ TEST(DescriptionDefaults, EveryBoundDefaultIsTheStructsDefault) {
   // perturbation 2, simulation 6 (dissipation_channels); since issue 9 the
   // controlled magnetic bearing 4, the drive 5, the race support's stop 2 and
   // the ball bearing 10; the failure's mode and axis 2 and the controlled
-  // magnetic bearing's slew rate limit 1; the failure's trigger and delay 2.
-  EXPECT_EQ(checked, 64);
+  // magnetic bearing's slew rate limit 1; the failure's trigger and delay 2;
+  // the controlled magnetic bearing's controller 1.
+  EXPECT_EQ(checked, 65);
 }
 
 TEST(DescriptionDefaults, EveryDefaultedAttributeIsBoundOrCheckedHere) {

@@ -290,6 +290,14 @@ TEST(ModelWriter, WritesEveryAttributeOfTheSchema) {
   <failure elements="amb" trigger="displacement" station="rotor" above="1e-4"/>
 </rotordrop>)", "trip.xml"));
   for (const auto& pair : writtenAttributes(lumped_trip)) written.insert(pair);
+  // A controlled AMB with a transfer-function controller.
+  const std::string transfer_function = modelXml(readModelString(R"(<rotordrop format="1">
+  <station name="rotor" mass="5" polar_inertia="0.01" shaft_radius="0.02"/>
+  <controlled_magnetic_bearing name="amb" station="rotor" current_stiffness="200" position_stiffness="1e6"
+      bias_current="4" coil_time_constant="5 ms" controller="transfer_function" numerator="4e4 5e7"
+      denominator="1 5000"/>
+</rotordrop>)", "tf.xml"));
+  for (const auto& pair : writtenAttributes(transfer_function)) written.insert(pair);
 
   // What the writer leaves out on purpose: the resolved model has no
   // includes or sets, XML Schema markup is for editors, and of two

@@ -250,6 +250,13 @@ const FullModel kControlledAmbLumpedFull = {
      {{"time", "0.02"}, {"elements", "a"}, {"mode", "sensor"}, {"axis", "x"}, {"sensor_gain", "1"},
       {"sensor_offset", "1e-5"}}},
     {"failure", {{"time", "0.03"}, {"elements", "a"}, {"mode", "amplifier"}, {"current_limit", "1"}}},
+    {"failure", {{"time", "0.04"}, {"elements", "a"}, {"mode", "sensor_stuck"}}},
+    // A transfer-function controller.
+    {"station", {{"name", "S2"}, {"mass", "1"}, {"polar_inertia", "0.1"}, {"shaft_radius", "0.05"}}},
+    {"controlled_magnetic_bearing",
+     {{"name", "b"}, {"station", "S2"}, {"current_stiffness", "200"}, {"position_stiffness", "1e6"},
+      {"bias_current", "4"}, {"controller", "transfer_function"}, {"numerator", "4e4 5e7"},
+      {"denominator", "1 5000"}, {"coil_time_constant", "5e-3"}}},
     {"simulation", {{"end_time", "0.1"}, {"output_interval", "1e-4"}}},
 };
 const FullModel kControlledAmbFlexibleFull = {

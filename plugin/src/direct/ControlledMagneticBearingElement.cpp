@@ -1,6 +1,7 @@
 // An active magnetic bearing as the controlled actuator it is: an opposed
 // magnet pair per lateral axis at the actuator station, a position sensor at
-// the sensor station, a PID controller and an amplifier whose coil currents
+// the sensor station, a PID or transfer-function controller
+// (TransferFunctionController.h) and an amplifier whose coil currents
 // lag the command (at most at the slew rate limit); a failure is a power loss
 // of one or both axes, after which their coil currents decay with L/R and the
 // force with them, or a sensor or amplifier fault (AmbFaultState.h)
@@ -12,6 +13,7 @@
 
 #include "DirectElementFactory.h"
 #include "rotordrop/model/AmbFaultState.h"
+#include "rotordrop/model/TransferFunctionController.h"
 
 namespace rotordrop::direct {
 namespace {
@@ -19,11 +21,14 @@ namespace {
 class ControlledMagneticBearingElement final : public DirectElement {
  public:
   // Internal states per axis a (x: 0, y: 1), all in units of the bias
-  // current i0 so that the integrators resolve them on one scale:
-  //   3a + 0: the integral term I / i0, I = ki_ctrl * integral of the sensed x
-  //   3a + 1: (i+ - i0) / i0, the coil that pulls towards +x (+y)
-  //   3a + 2: (i- - i0) / i0, the opposed coil
-  static constexpr int kStatesPerAxis = 3;
+  // current i0 so that the integrators resolve them on one scale; with c
+  // controller states per axis (the PID: 1; a transfer function: its n)
+  // and p = c + 2:
+  //   pa + 0 ... pa + c - 1: the controller's states; the PID's is the
+  //     integral term I / i0, I = ki_ctrl * integral of the sensed x
+  //   pa + c: (i+ - i0) / i0, the coil that pulls towards +x (+y)
+  //   pa + c + 1: (i- - i0) / i0, the opposed coil
+  static constexpr int kMaxStatesPerAxis = kMaxTransferFunctionOrder + 2;
 
   ControlledMagneticBearingElement(const ElementSetUp& setup,
                                    const ControlledMagneticBearingDescription& m)
@@ -44,30 +49,46 @@ class ControlledMagneticBearingElement final : public DirectElement {
         i_max_A_(m.current_limit_A),
         tau_amplifier_s_(m.amplifier_time_constant_s),
         tau_coil_s_(m.coil_time_constant_s),
-        slew_rate_limit_A_s_(m.slew_rate_limit_A_s) {
+        slew_rate_limit_A_s_(m.slew_rate_limit_A_s),
+        transfer_function_(m.controller == AmbController::TransferFunction),
+        controller_(transfer_function_ ? TransferFunctionController(m.numerator, m.denominator, m.bias_current_A,
+                                                                    1 / m.amplifier_time_constant_s)
+                                       : TransferFunctionController()),
+        controller_states_(transfer_function_ ? controller_.stateCount() : 1),
+        states_per_axis_(controller_states_ + 2) {
     // The fastest of the closed loop's own rates: the current lag, the coil
-    // decay, and the levitated mass's oscillator on the loop stiffness.
-    const double loop_stiffness = std::abs(ki_N_A_ * kp_ - ks_N_m_);
-    rate_1_s_ = std::max({1 / tau_amplifier_s_, 1 / tau_coil_s_,
-                          oscillatorRate_1_s(loop_stiffness, ki_N_A_ * kd_,
-                                             setup.bodyMass_kg(actuator_))});
+    // decay, and the levitated mass's oscillator on the loop stiffness (a
+    // transfer function: on its feedthrough, and its own poles, which lie
+    // within twice its rate).
+    const double mass_kg = setup.bodyMass_kg(actuator_);
+    if (transfer_function_)
+      rate_1_s_ = std::max({1 / tau_amplifier_s_, 1 / tau_coil_s_, 2 * controller_.rate_1_s(),
+                            oscillatorRate_1_s(std::abs(ki_N_A_ * controller_.feedthrough() - ks_N_m_),
+                                               0.0, mass_kg)});
+    else
+      rate_1_s_ = std::max({1 / tau_amplifier_s_, 1 / tau_coil_s_,
+                            oscillatorRate_1_s(std::abs(ki_N_A_ * kp_ - ks_N_m_), ki_N_A_ * kd_,
+                                               mass_kg)});
   }
 
   const char* modelElement() const override { return "controlled_magnetic_bearing"; }
   bool actsWhenFailed() const override { return true; }
   // Failed (the formulation's flag) once both axes lost power, as before
   // the fault modes; the faults themselves act in evaluate().
-  void fail(const FailureEvent& failure) override {
-    fault_.apply(failure);
+  void fail(const FailureEvent& failure, const ElementStateView& state) override {
+    const Eigen::Vector4d sensor = state.relativeToStator(sensor_, sensor_stator_);
+    fault_.apply(failure, {sensor[0], sensor[1]});
     if (fault_.powerLost()) setFailed();
   }
-  int internalStateCount() const override { return 2 * kStatesPerAxis; }
+  int internalStateCount() const override { return 2 * states_per_axis_; }
   void internalStateScales(double /*length_m*/, double* scales) const override {
     std::fill(scales, scales + internalStateCount(), 1.0);
   }
   bool internalStateInEquilibrium(int i) const override {
-    // Without integral action the integral state never moves.
-    return i % kStatesPerAxis != 0 || ki_ctrl_ > 0;
+    // Without integral action the PID's integral state never moves; a
+    // transfer function's states all settle (the reader refuses a common
+    // factor s, the one that would leave a state without equilibrium).
+    return transfer_function_ || i % states_per_axis_ != 0 || ki_ctrl_ > 0;
   }
 
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
@@ -76,7 +97,9 @@ class ControlledMagneticBearingElement final : public DirectElement {
     if (actuator_stator_.housing >= 0)
       forces.addHousingForce(actuator_stator_, -e.force[0], -e.force[1]);
     const Eigen::Index z = internalStateOffset();
-    for (int i = 0; i < internalStateCount(); ++i) forces.setRate(z + i, e.rate[i]);
+    for (int a = 0; a < 2; ++a)
+      for (int i = 0; i < states_per_axis_; ++i)
+        forces.setRate(z + states_per_axis_ * a + i, e.rate[a][i]);
   }
   // An actively controlled magnet stores no potential energy a drop could
   // return: its force is what the amplifier drives.
@@ -91,9 +114,10 @@ class ControlledMagneticBearingElement final : public DirectElement {
   double controlLoopOutput(const ElementStateView& state, int loop) const override {
     // evaluate()'s command before the injection and the limit.
     const Eigen::Vector4d sensor = state.relativeToStator(sensor_, sensor_stator_);
-    const double integral = state.at(internalStateOffset() + kStatesPerAxis * loop) * i0_A_;
     const AmbAxisFault& fault = fault_.axis[loop];
-    return pidCommand_A(fault.sensed_m(sensor[loop]), fault.sensedRate_m_s(sensor[2 + loop]), integral);
+    double controller[kMaxStatesPerAxis];
+    controllerStates(state, loop, controller);
+    return command_A(fault.sensed_m(sensor[loop]), fault.sensedRate_m_s(sensor[2 + loop]), controller);
   }
   void setControlLoopInjection(int loop, double value_A) override { injection_A_[loop] = value_A; }
 
@@ -117,8 +141,14 @@ class ControlledMagneticBearingElement final : public DirectElement {
     double force[2];
     double control_current_A[2];
     double sensed_m[2];
-    double rate[2 * kStatesPerAxis];
+    double rate[2][kMaxStatesPerAxis];
   };
+
+  /// The controller's states of axis a, scaled (the PID: I / i0).
+  void controllerStates(const ElementStateView& state, int a, double* out) const {
+    const Eigen::Index first = internalStateOffset() + states_per_axis_ * a;
+    for (int i = 0; i < controller_states_; ++i) out[i] = state.at(first + i);
+  }
 
   Evaluation evaluate(const ElementStateView& state) const {
     Evaluation e{};
@@ -126,25 +156,31 @@ class ControlledMagneticBearingElement final : public DirectElement {
     const Eigen::Vector4d sensor = state.relativeToStator(sensor_, sensor_stator_);
     const Eigen::Index z = internalStateOffset();
     for (int a = 0; a < 2; ++a) {
-      const double integral = state.at(z + kStatesPerAxis * a) * i0_A_;
-      const double i_plus = i0_A_ * (1 + state.at(z + kStatesPerAxis * a + 1));
-      const double i_minus = i0_A_ * (1 + state.at(z + kStatesPerAxis * a + 2));
-      double* rate = e.rate + kStatesPerAxis * a;
+      double controller[kMaxStatesPerAxis];
+      controllerStates(state, a, controller);
+      const Eigen::Index coils = z + states_per_axis_ * a + controller_states_;
+      const double i_plus = i0_A_ * (1 + state.at(coils));
+      const double i_minus = i0_A_ * (1 + state.at(coils + 1));
+      double* rate = e.rate[a];
+      double* coil_rate = rate + controller_states_;
       const AmbAxisFault& fault = fault_.axis[a];
       // What the controller sees: the sensor's reading, faulty or not.
       const double xs = fault.sensed_m(sensor[a]), vs = fault.sensedRate_m_s(sensor[2 + a]);
       if (!fault.power_lost && !failed()) {
         const double i_max = fault.currentLimit_A(i_max_A_);
-        const double command = std::clamp(pidCommand_A(xs, vs, integral) + injection_A_[a], -i_max, i_max);
-        rate[0] = ki_ctrl_ * xs / i0_A_;
-        rate[1] = slewLimited(((i0_A_ + command) - i_plus) / (tau_amplifier_s_ * i0_A_));
-        rate[2] = slewLimited(((i0_A_ - command) - i_minus) / (tau_amplifier_s_ * i0_A_));
+        const double command = std::clamp(command_A(xs, vs, controller) + injection_A_[a], -i_max, i_max);
+        if (transfer_function_) controller_.rates(controller, xs, rate);
+        else rate[0] = ki_ctrl_ * xs / i0_A_;
+        coil_rate[0] = slewLimited(((i0_A_ + command) - i_plus) / (tau_amplifier_s_ * i0_A_));
+        coil_rate[1] = slewLimited(((i0_A_ - command) - i_minus) / (tau_amplifier_s_ * i0_A_));
       } else {
         // Power loss: the amplifier drives nothing, each coil discharges
-        // through its resistance, and the controller's integral is lost.
-        rate[0] = 0;
-        rate[1] = -i_plus / (tau_coil_s_ * i0_A_);
-        rate[2] = -i_minus / (tau_coil_s_ * i0_A_);
+        // through its resistance, and the controller (its processor
+        // unpowered) holds its states: the PID's integral, a transfer
+        // function's n states.
+        for (int i = 0; i < controller_states_; ++i) rate[i] = 0;
+        coil_rate[0] = -i_plus / (tau_coil_s_ * i0_A_);
+        coil_rate[1] = -i_minus / (tau_coil_s_ * i0_A_);
       }
       e.control_current_A[a] = 0.5 * (i_plus - i_minus);
       e.sensed_m[a] = xs;
@@ -153,10 +189,11 @@ class ControlledMagneticBearingElement final : public DirectElement {
     return e;
   }
 
-  /// The PID's current command [A] from the controller's reading xs, its
-  /// rate vs and the integral term.
-  double pidCommand_A(double xs, double vs, double integral_A) const {
-    return -(kp_ * xs + integral_A + kd_ * vs);
+  /// The controller's current command [A] from its reading xs, the
+  /// reading's rate vs and its states: the PID's, or u = -C(s) xs.
+  double command_A(double xs, double vs, const double* controller) const {
+    if (transfer_function_) return -controller_.output(controller, xs);
+    return -(kp_ * xs + controller[0] * i0_A_ + kd_ * vs);
   }
 
   /// A coil's rate (in units of i0 per second) within the amplifier's slew
@@ -190,6 +227,9 @@ class ControlledMagneticBearingElement final : public DirectElement {
   double kp_, ki_ctrl_, kd_, i_max_A_;
   double tau_amplifier_s_, tau_coil_s_;
   double slew_rate_limit_A_s_;  // 0: none
+  bool transfer_function_;
+  TransferFunctionController controller_;
+  int controller_states_, states_per_axis_;
   double rate_1_s_ = 0;
   AmbFaultState fault_;
   // The linearisation's command injection per axis [A]; zero in simulation.

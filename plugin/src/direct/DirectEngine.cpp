@@ -87,7 +87,7 @@ double locateCrossing(double t_start, double w_start, double t_end, double w_end
 void applyEvent(const ScheduledEvent& event, DirectFormulation& formulation, Eigen::VectorXd& y) {
   if (event.failure) {
     for (const auto& name : event.failure->elements)
-      if (!formulation.failElement(name, *event.failure))
+      if (!formulation.failElement(name, *event.failure, y))
         throw std::invalid_argument("direct engine: failure at t = " + std::to_string(event.time_s) +
                                     " names unknown element '" + name + "'");
   } else {

@@ -153,14 +153,16 @@ Eigen::VectorXd DirectFormulation::initialState() const {
 }
 
 bool DirectFormulation::failElement(const std::string& name) {
-  return failElement(name, FailureEvent{});  // a power loss of the whole element
+  // A power loss of the whole element, which reads no state.
+  return failElement(name, FailureEvent{}, Eigen::VectorXd::Zero(state_size_));
 }
 
-bool DirectFormulation::failElement(const std::string& name, const FailureEvent& failure) {
+bool DirectFormulation::failElement(const std::string& name, const FailureEvent& failure,
+                                    const Eigen::VectorXd& y) {
   bool found = false;
   for (auto& element : elements_)
     if (element->name() == name && element->canFail()) {
-      element->fail(failure);
+      element->fail(failure, ElementStateView(y.data(), layout_));
       found = true;
     }
   return found;

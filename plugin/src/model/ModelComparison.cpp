@@ -22,6 +22,11 @@ std::string shown(const std::vector<std::string>& values) {
   for (const auto& value : values) text += (text.empty() ? "" : " ") + value;
   return "'" + text + "'";
 }
+std::string shown(const std::vector<double>& values) {
+  std::string text;
+  for (const double value : values) text += (text.empty() ? "" : " ") + shown(value);
+  return "'" + text + "'";
+}
 template <class Enum, std::enable_if_t<std::is_enum_v<Enum>, int> = 0>
 std::string shown(Enum value) {
   return keyword(value);
@@ -184,6 +189,9 @@ void compareControlledMagnetic(Comparison& c, const ControlledMagneticBearingDes
   c.field("amplifier_time_constant_s", a.amplifier_time_constant_s, b.amplifier_time_constant_s);
   c.field("coil_time_constant_s", a.coil_time_constant_s, b.coil_time_constant_s);
   c.field("slew_rate_limit_A_s", a.slew_rate_limit_A_s, b.slew_rate_limit_A_s);
+  c.field("controller", a.controller, b.controller);
+  c.field("numerator", a.numerator, b.numerator);
+  c.field("denominator", a.denominator, b.denominator);
 }
 
 void compareShaft(Comparison& c, const ShaftCouplingDescription& a, const ShaftCouplingDescription& b) {

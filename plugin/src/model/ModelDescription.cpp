@@ -65,6 +65,7 @@ const char* keyword(FailureMode mode) {
     case FailureMode::PowerLoss: return "power_loss";
     case FailureMode::Sensor: return "sensor";
     case FailureMode::Amplifier: return "amplifier";
+    case FailureMode::SensorStuck: return "sensor_stuck";
   }
   throw std::invalid_argument("unknown FailureMode value");
 }
@@ -84,6 +85,14 @@ const char* keyword(AmbForceLaw law) {
     case AmbForceLaw::Nonlinear: return "nonlinear";
   }
   throw std::invalid_argument("unknown AmbForceLaw value");
+}
+
+const char* keyword(AmbController controller) {
+  switch (controller) {
+    case AmbController::Pid: return "pid";
+    case AmbController::TransferFunction: return "transfer_function";
+  }
+  throw std::invalid_argument("unknown AmbController value");
 }
 
 const char* keyword(FailureTrigger trigger) {

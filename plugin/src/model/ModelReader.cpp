@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/model/TransferFunctionController.h"
 #include "rotordrop/model/Quantity.h"
 #include "rotordrop/trajectory/ModelOutputChannels.h"
 
@@ -111,6 +112,7 @@ std::string kindPhrase(const AttributeSchema& attribute) {
   switch (attribute.kind) {
     case QuantityKind::Name: return "a name";
     case QuantityKind::NameList: return "a list of names";
+    case QuantityKind::NumberList: return "a list of numbers";
     case QuantityKind::Reference: return "the name of an element";
     case QuantityKind::Choice: return "one of " + joined(attribute.choices);
     case QuantityKind::FormatVersion: return "the format version 1";
@@ -1172,6 +1174,7 @@ class Converter {
     }
     amb.housing = housingReference(values, model);
     convertBound(values, amb);
+    readAmbController(values, amb);
 
     // Exactly one form of the magnet per law; a value the law derives is
     // not also accepted as input (it could disagree).
@@ -1221,6 +1224,77 @@ class Converter {
                              "law=\"nonlinear\" (a coil current i0 - ic would reverse)");
     amb.source_line = values.line();
     return amb;
+  }
+
+  /// The controller's own attributes and no other's: the PID's gains, or a
+  /// transfer function's coefficients (a_n != 0, proper, at most
+  /// kMaxTransferFunctionOrder, no common factor s).
+  void readAmbController(const ElementValues& values, ControlledMagneticBearingDescription& amb) const {
+    const std::string controller = keyword(amb.controller);
+    auto reject = [&](const std::string& attribute, const std::string& belongs_to) {
+      if (values.has(attribute))
+        throw values.error(attribute, "attribute '" + attribute + "' is given with controller=\"" +
+                                          controller + "\"; expected it only with controller=\"" +
+                                          belongs_to + "\"");
+    };
+    if (amb.controller == AmbController::Pid) {
+      reject("numerator", "transfer_function");
+      reject("denominator", "transfer_function");
+      if (!values.has("proportional_gain"))
+        throw values.error("proportional_gain",
+                           "is missing attribute 'proportional_gain' (required with "
+                           "controller=\"pid\"); expected kp in A/m");
+      amb.proportional_gain_A_m = values.number("proportional_gain");
+      return;
+    }
+    for (const char* attribute : {"proportional_gain", "integral_gain", "derivative_gain"})
+      reject(attribute, "pid");
+    for (const char* attribute : {"numerator", "denominator"})
+      if (!values.has(attribute))
+        throw values.error(attribute, "is missing attribute '" + std::string(attribute) +
+                                          "' (required with controller=\"transfer_function\"); "
+                                          "expected the coefficients of C(s), highest power of s "
+                                          "first");
+    amb.numerator = coefficients(values, "numerator");
+    amb.denominator = coefficients(values, "denominator");
+    const std::size_t n = amb.denominator.size() - 1, m = amb.numerator.size() - 1;
+    if (amb.denominator.front() == 0)
+      throw values.error("denominator", "attribute 'denominator' starts with 0; expected a_n != 0 "
+                                        "(leave out leading zeros)");
+    if (n > static_cast<std::size_t>(kMaxTransferFunctionOrder))
+      throw values.error("denominator", "attribute 'denominator' is of order " + std::to_string(n) +
+                                            "; expected at most " +
+                                            std::to_string(kMaxTransferFunctionOrder));
+    if (m > n)
+      throw values.error("numerator", "attribute 'numerator' is of order " + std::to_string(m) +
+                                          ", above the denominator's " + std::to_string(n) +
+                                          "; expected a proper C(s) (m <= n)");
+    if (std::all_of(amb.numerator.begin(), amb.numerator.end(), [](double b) { return b == 0; }))
+      throw values.error("numerator", "attribute 'numerator' is all zeros; expected a controller "
+                                      "that acts (C(s) != 0)");
+    if (amb.numerator.back() == 0 && amb.denominator.back() == 0)
+      throw values.error("numerator", "attribute 'numerator' and 'denominator' both end in 0 (a "
+                                      "common factor s); expected C(s) with the factor cancelled "
+                                      "(its state would have no equilibrium)");
+  }
+
+  /// A list of plain numbers (SI, no unit suffix: the coefficients differ
+  /// in dimension), at least one.
+  static std::vector<double> coefficients(const ElementValues& values, const std::string& name) {
+    const std::vector<std::string> words = splitWhitespace(values.text(name));
+    if (words.empty())
+      throw values.error(name, "attribute '" + name + "' is empty; expected whitespace-separated "
+                                                      "numbers, highest power of s first");
+    std::vector<double> out;
+    for (const auto& word : words) {
+      try {
+        out.push_back(parseQuantity(word, QuantityKind::Dimensionless).value_si);
+      } catch (const QuantityError& problem) {
+        throw values.error(name, "attribute '" + name + "' has '" + word + "': " + problem.what() +
+                                     " (coefficients are plain SI numbers)");
+      }
+    }
+    return out;
   }
 
   FluidFilmBearingDescription readFluidFilm(const ElementValues& values,

@@ -609,8 +609,8 @@ std::vector<ElementSchema> buildSchema() {
                               "force elements that stop producing force at that time"),
                      bound(choice("mode", keywords(kFailureModes),
                                   "power_loss: the elements stop producing force (a controlled "
-                                  "AMB's coil currents decay); sensor, amplifier: faults of "
-                                  "controlled AMBs only"),
+                                  "AMB's coil currents decay); sensor, amplifier, sensor_stuck: "
+                                  "faults of controlled AMBs only"),
                            &FailureEvent::mode, kFailureModes),
                      bound(choice("axis", keywords(kFailureAxes),
                                   "the lateral axes of the controlled AMBs it acts on (other "
@@ -725,10 +725,13 @@ std::vector<ElementSchema> buildSchema() {
          bound(ranged(required("bias_current", K::Current, "bias current i0 of each coil"),
                       kPositive, "a bias current"),
                &A::bias_current_A),
-         bound(ranged(required("proportional_gain", K::CurrentPerLength,
-                               "kp, control current per sensed displacement"),
-                      kNonNegative, "a proportional gain"),
-               &A::proportional_gain_A_m),
+         bound(choice("controller", keywords(kAmbControllers),
+                      "pid: the gains below; transfer_function: C(s) = numerator / "
+                      "denominator (docs/theory.md, Transfer-function controller)"),
+               &A::controller, kAmbControllers),
+         ranged(derived("proportional_gain", K::CurrentPerLength, "required with controller pid",
+                        "kp, control current per sensed displacement"),
+                kNonNegative, "a proportional gain"),
          bound(ranged(optional("integral_gain", K::CurrentPerLengthTime, "0",
                                "ki_ctrl, control current per integrated displacement"),
                       kNonNegative, "an integral gain"),
@@ -737,6 +740,10 @@ std::vector<ElementSchema> buildSchema() {
                                "kd, control current per sensed velocity"),
                       kNonNegative, "a derivative gain"),
                &A::derivative_gain_A_s_m),
+         derived("numerator", K::NumberList, "required with controller transfer_function",
+                 "b_m ... b_0 of C(s), highest power of s first, SI (A/m times s^k), m <= n"),
+         derived("denominator", K::NumberList, "required with controller transfer_function",
+                 "a_n ... a_0 of C(s), highest power of s first, a_n != 0, n <= 8"),
          ranged(derived("current_limit", K::Current, "absent: the bias current",
                         "i_max, amplifier saturation of |ic|"),
                 kPositive, "a current limit"),
@@ -753,8 +760,8 @@ std::vector<ElementSchema> buildSchema() {
                                "limit); 0: none"),
                       kNonNegative, "a slew rate"),
                &A::slew_rate_limit_A_s)},
-        "active magnetic bearing as a controlled actuator: magnets, sensor, PID controller "
-        "and amplifier; a failure is a power loss (coil currents decay with L/R), or a fault of "
+        "active magnetic bearing as a controlled actuator: magnets, sensor, PID or "
+        "transfer-function controller and amplifier; a failure is a power loss (coil currents decay with L/R), or a fault of "
         "one axis, of a sensor or of the amplifier"};
     schema.push_back(failing(attachable(amb, "station")));
   }
@@ -1138,6 +1145,10 @@ class XsdWriter {
       case QuantityKind::NameList:
         return define("name_list", "whitespace-separated element names",
                       std::string("\\s*") + kName + "(\\s+" + kName + ")*\\s*");
+      case QuantityKind::NumberList:
+        return define("number_list", "whitespace-separated plain numbers (SI, no unit suffix)",
+                      "\\s*" + std::string("[+\\-]?") + kAnyMantissa + kExponent + "(\\s+[+\\-]?" +
+                          kAnyMantissa + kExponent + ")*\\s*");
       case QuantityKind::FormatVersion:
         return define("format_version", "the model format version",
                       "\\s*" + std::to_string(kModelFormatVersion) + "\\s*");

@@ -112,6 +112,29 @@ class ElementWriter {
     return *this;
   }
 
+  /// A list of plain numbers (NumberList), each written so that it reads
+  /// back bit for bit.
+  ElementWriter& numbers(const std::string& name, const std::vector<double>& list) {
+    std::string joined;
+    for (const double value : list) {
+      try {
+        joined += (joined.empty() ? "" : " ") + formatQuantity(value, QuantityKind::Dimensionless);
+      } catch (const std::invalid_argument&) {
+        throw std::invalid_argument("model writer: <" + schema_->name + "> attribute '" + name +
+                                    "' has a number that is not finite");
+      }
+    }
+    return text(name, joined);
+  }
+
+  /// Drops an attribute bound() wrote that this element's form does not
+  /// take (a transfer-function controller's PID gains).
+  ElementWriter& omit(const std::string& name) {
+    declared(name);
+    values_.erase(name);
+    return *this;
+  }
+
   ElementWriter& names(const std::string& name, const std::vector<std::string>& list) {
     std::string joined;
     for (const auto& item : list) joined += (joined.empty() ? "" : " ") + item;
@@ -281,6 +304,11 @@ class ModelXmlWriter {
     else
       writer.number("magnet_constant", amb.magnet_constant_N_m2_A2).number("air_gap", amb.air_gap_m);
     writer.number("current_limit", amb.current_limit_A);
+    if (amb.controller == AmbController::Pid)
+      writer.number("proportional_gain", amb.proportional_gain_A_m);
+    else
+      writer.omit("integral_gain").omit("derivative_gain").numbers("numerator", amb.numerator)
+          .numbers("denominator", amb.denominator);
     element(writer);
   }
 

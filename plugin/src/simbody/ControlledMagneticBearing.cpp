@@ -4,6 +4,7 @@
 
 #include "AxialFrameKinematics.h"
 #include "rotordrop/model/AmbFaultState.h"
+#include "rotordrop/model/TransferFunctionController.h"
 
 namespace rotordrop {
 
@@ -11,7 +12,9 @@ using namespace SimTK;
 
 namespace {
 
-constexpr int kStatesPerAxis = 3;
+// Per axis the controller's states (the PID: its integral; a transfer
+// function: its n), then the two coils, as in the direct element.
+constexpr int kMaxStatesPerAxis = kMaxTransferFunctionOrder + 2;
 
 class ControlledMagneticBearingImplementation : public FailableForceImplementation {
  public:
@@ -22,11 +25,17 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
                                           const ControlledMagneticBearingDescription& d)
       : FailableForceImplementation(forces), actuator_(actuator), sensor_(sensor),
         stator_(stator), actuator_centre_(actuator_centre), sensor_centre_(sensor_centre),
-        d_(d) {}
+        d_(d), transfer_function_(d.controller == AmbController::TransferFunction),
+        controller_(transfer_function_
+                        ? TransferFunctionController(d.numerator, d.denominator, d.bias_current_A,
+                                                     1 / d.amplifier_time_constant_s)
+                        : TransferFunctionController()),
+        controller_states_(transfer_function_ ? controller_.stateCount() : 1),
+        states_per_axis_(controller_states_ + 2) {}
 
   struct Evaluation {
     ControlledMagneticBearing::Report report;
-    double rate[2 * kStatesPerAxis] = {};
+    double rate[2][kMaxStatesPerAxis] = {};
   };
 
   Evaluation evaluate(const State& state) const {
@@ -41,27 +50,38 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
     const bool failed = isFailed(state);
     const AmbFaultState& faults = faultState(state);
     for (int a = 0; a < 2; ++a) {
-      const int first = z_index_ + kStatesPerAxis * a;
-      const double integral = z[first] * i0;
-      const double i_plus = i0 * (1 + z[first + 1]);
-      const double i_minus = i0 * (1 + z[first + 2]);
-      double* rate = e.rate + kStatesPerAxis * a;
+      const int first = z_index_ + states_per_axis_ * a;
+      double controller[kMaxStatesPerAxis];
+      for (int i = 0; i < controller_states_; ++i) controller[i] = z[first + i];
+      const int coils = first + controller_states_;
+      const double i_plus = i0 * (1 + z[coils]);
+      const double i_minus = i0 * (1 + z[coils + 1]);
+      double* rate = e.rate[a];
+      double* coil_rate = rate + controller_states_;
       const AmbAxisFault& fault = faults.axis[a];
       // The controller sees the sensor's reading, faulty or not.
       const double xs = fault.sensed_m(sensed.position[a]);
       const double vs = fault.sensedRate_m_s(sensed.velocity[a]);
       if (!failed && !fault.power_lost) {
         const double i_max = fault.currentLimit_A(d_.current_limit_A);
-        const double command =
-            std::clamp(-(d_.proportional_gain_A_m * xs + integral + d_.derivative_gain_A_s_m * vs),
-                       -i_max, i_max);
-        rate[0] = d_.integral_gain_A_m_s * xs / i0;
-        rate[1] = slewLimited(((i0 + command) - i_plus) / (d_.amplifier_time_constant_s * i0));
-        rate[2] = slewLimited(((i0 - command) - i_minus) / (d_.amplifier_time_constant_s * i0));
+        double command;
+        if (transfer_function_) {
+          command = std::clamp(-controller_.output(controller, xs), -i_max, i_max);
+          controller_.rates(controller, xs, rate);
+        } else {
+          const double integral = controller[0] * i0;
+          command = std::clamp(
+              -(d_.proportional_gain_A_m * xs + integral + d_.derivative_gain_A_s_m * vs), -i_max,
+              i_max);
+          rate[0] = d_.integral_gain_A_m_s * xs / i0;
+        }
+        coil_rate[0] = slewLimited(((i0 + command) - i_plus) / (d_.amplifier_time_constant_s * i0));
+        coil_rate[1] = slewLimited(((i0 - command) - i_minus) / (d_.amplifier_time_constant_s * i0));
       } else {
-        rate[0] = 0;
-        rate[1] = -i_plus / (d_.coil_time_constant_s * i0);
-        rate[2] = -i_minus / (d_.coil_time_constant_s * i0);
+        // Power loss: the controller's states hold (the PID's integral too).
+        for (int i = 0; i < controller_states_; ++i) rate[i] = 0;
+        coil_rate[0] = -i_plus / (d_.coil_time_constant_s * i0);
+        coil_rate[1] = -i_minus / (d_.coil_time_constant_s * i0);
       }
       e.report.control_current_A[a] = 0.5 * (i_plus - i_minus);
       e.report.sensed_m[a] = xs;
@@ -73,8 +93,11 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
   std::vector<ZIndex> equilibriumStates(const State& state) const {
     std::vector<ZIndex> out;
     const int start = state.getZStart(subsystemIndex());  // in State::getZ()
-    for (int i = 0; i < 2 * kStatesPerAxis; ++i)
-      if (i % kStatesPerAxis != 0 || d_.integral_gain_A_m_s > 0)
+    // The PID's integral only with integral action (else it never moves);
+    // a transfer function's states all settle (the reader refuses the
+    // common factor s that would leave one without equilibrium).
+    for (int i = 0; i < 2 * states_per_axis_; ++i)
+      if (transfer_function_ || i % states_per_axis_ != 0 || d_.integral_gain_A_m_s > 0)
         out.push_back(ZIndex(start + z_index_ + i));
     return out;
   }
@@ -84,14 +107,21 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
   // failed flag, which is set once both axes lost power (as before the
   // fault modes, and as setFailed() alone still means).
   void applyFailure(State& state, const FailureEvent& failure) const override {
+    // A stuck sensor holds the sensor's reading at this instant: its true
+    // displacement needs the positions (an earlier handler at this time,
+    // a perturbation, may have moved them).
+    const System& system = sensor_.getMatterSubsystem().getSystem();
+    if (state.getSystemStage() < Stage::Position) system.realize(state, Stage::Position);
+    const auto sensor_frame = detail::axialFrame(state, stator_, sensor_centre_);
+    const Vec2 sensed = detail::frameLateralPosition(state, sensor_, Vec3(0), sensor_frame);
     AmbFaultState& faults =
         Value<AmbFaultState>::updDowncast(state.updDiscreteVariable(subsystemIndex(), fault_index_)).upd();
-    faults.apply(failure);
+    faults.apply(failure, {sensed[0], sensed[1]});
     if (faults.powerLost()) setFailed(state, true);
   }
 
   void allocateElementState(State& state) const override {
-    z_index_ = state.allocateZ(subsystemIndex(), Vector(2 * kStatesPerAxis, 0.0));
+    z_index_ = state.allocateZ(subsystemIndex(), Vector(2 * states_per_axis_, 0.0));
     fault_index_ = state.allocateDiscreteVariable(subsystemIndex(), Stage::Dynamics,
                                                   new Value<AmbFaultState>(AmbFaultState{}));
   }
@@ -109,7 +139,9 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
   void apply(const State& state, Vector_<SpatialVec>& bodyForces) const {
     const Evaluation e = evaluate(state);
     Vector& zdot = state.updZDot(subsystemIndex());
-    for (int i = 0; i < 2 * kStatesPerAxis; ++i) zdot[z_index_ + i] = e.rate[i];
+    for (int a = 0; a < 2; ++a)
+      for (int i = 0; i < states_per_axis_; ++i)
+        zdot[z_index_ + states_per_axis_ * a + i] = e.rate[a][i];
     const auto frame = detail::axialFrame(state, stator_, actuator_centre_);
     const Vec3 force = detail::toGround(frame, e.report.force_N);
     actuator_.applyForceToBodyPoint(state, Vec3(0), force, bodyForces);
@@ -146,6 +178,9 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
   MobilizedBody actuator_, sensor_, stator_;
   Vec3 actuator_centre_, sensor_centre_;
   ControlledMagneticBearingDescription d_;
+  bool transfer_function_;
+  TransferFunctionController controller_;
+  int controller_states_, states_per_axis_;
   mutable ZIndex z_index_;
   mutable DiscreteVariableIndex fault_index_;
 };

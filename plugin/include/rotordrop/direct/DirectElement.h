@@ -130,8 +130,11 @@ class DirectElement {
   /// Applies a failure that names the element. By default the whole
   /// element fails (setFailed), whatever the failure's mode: the reader
   /// lets only a controlled AMB take the other modes and one-axis failures,
-  /// and that element overrides this to keep its per-axis fault state.
-  virtual void fail(const FailureEvent& /*failure*/) { setFailed(); }
+  /// and that element overrides this to keep its per-axis fault state
+  /// (a stuck sensor reads the state at the failure instant).
+  virtual void fail(const FailureEvent& /*failure*/, const ElementStateView& /*state*/) {
+    setFailed();
+  }
   /// Whether the element keeps acting after it failed (a controlled AMB
   /// whose coil currents decay after a power loss): then the formulation
   /// calls addForces, writeChannels and potentialEnergy as before, and the

@@ -146,8 +146,9 @@ class DirectFormulation {
   /// element has that name.
   bool failElement(const std::string& name);
   /// The same with the failure's mode and axes (a controlled AMB's faults;
-  /// every other element fails whole).
-  bool failElement(const std::string& name, const FailureEvent& failure);
+  /// every other element fails whole) at the state y of the failure
+  /// instant (what a stuck sensor freezes).
+  bool failElement(const std::string& name, const FailureEvent& failure, const Eigen::VectorXd& y);
   bool isFailed(const std::string& name) const;
 
   /// Moves the geometric centre of a body by (dx, dy), velocities unchanged.

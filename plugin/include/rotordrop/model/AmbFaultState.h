@@ -6,7 +6,10 @@
 // failure that names the bearing, in time order, so that several failures
 // compose the same way in both: a power loss is for good, a later sensor
 // fault replaces an earlier one's reading, a later amplifier fault its
-// saturation. The laws that read it stay in each engine's element.
+// saturation. A stuck sensor freezes the reading it gives at the failure
+// instant (through any earlier sensor fault), which later sensor faults
+// replace as any reading law. The laws that read it stay in each engine's
+// element.
 
 #include <algorithm>
 #include <limits>
@@ -39,8 +42,10 @@ struct AmbAxisFault {
 struct AmbFaultState {
   AmbAxisFault axis[2];
 
-  /// Applies one failure that names the bearing to the axes it acts on.
-  void apply(const FailureEvent& failure) {
+  /// Applies one failure that names the bearing to the axes it acts on;
+  /// sensor_m is the sensor's true displacement per axis at the failure
+  /// instant (what a stuck sensor freezes; the other modes do not read it).
+  void apply(const FailureEvent& failure, const double (&sensor_m)[2]) {
     for (int a = 0; a < 2; ++a) {
       if (!failure.actsOnAxis(a)) continue;
       AmbAxisFault& fault = axis[a];
@@ -51,6 +56,12 @@ struct AmbFaultState {
           fault.sensor_offset_m = failure.sensor_offset_m;
           break;
         case FailureMode::Amplifier: fault.current_limit_A = failure.current_limit_A; break;
+        case FailureMode::SensorStuck:
+          // The reading the controller had, held: gain 0, its value as the
+          // offset, so its rate reads 0.
+          fault.sensor_offset_m = fault.sensed_m(sensor_m[a]);
+          fault.sensor_gain = 0;
+          break;
       }
     }
   }

@@ -83,10 +83,16 @@ enum class AmbForceLaw {
   Nonlinear,   // opposed pair of electromagnets, F = k_m [(i0+ic)^2/(g0-x)^2 - (i0-ic)^2/(g0+x)^2]
 };
 
+/// The controller of a controlled_magnetic_bearing: the PID of its gains,
+/// or a transfer function given by its coefficients (docs/theory.md,
+/// "Transfer-function controller").
+enum class AmbController { Pid, TransferFunction };
+
 /// Active magnetic bearing as the controlled actuator it is: per lateral
 /// axis an opposed pair of electromagnets at the actuator station, a
 /// position sensor at the sensor station (non-collocated on a flexible
-/// rotor), a PID controller on the sensed displacement, and an amplifier
+/// rotor), a PID controller (or a transfer function) on the sensed
+/// displacement, and an amplifier
 /// that saturates at +-current_limit_A and whose coil currents follow the
 /// command with amplifier_time_constant_s. On power loss (a <failure>) the
 /// coil currents decay with coil_time_constant_s = L/R. The reader fills
@@ -109,6 +115,13 @@ struct ControlledMagneticBearingDescription {
   double amplifier_time_constant_s = 1e-4;    // lag of the coil current behind the command
   double coil_time_constant_s = 0;            // L/R: the decay after power loss
   double slew_rate_limit_A_s = 0;             // max |di/dt| of a powered coil; 0: none
+  /// controller TransferFunction: u = -C(s) x_s with C(s) = (b_m s^m + ...
+  /// + b_0) / (a_n s^n + ... + a_0), coefficients highest power first, in
+  /// SI (command current [A] per sensed displacement [m], times s^k); m <=
+  /// n, a_n != 0. Empty with the PID.
+  AmbController controller = AmbController::Pid;
+  std::vector<double> numerator;    // b_m ... b_0
+  std::vector<double> denominator;  // a_n ... a_0
   int source_line = 0;
 };
 
@@ -287,9 +300,11 @@ struct DriveDescription {
 /// power_loss (it stops producing force; a controlled AMB's coil currents
 /// decay); the controlled AMB also knows a sensor fault and an amplifier
 /// saturation (docs/theory.md, "Controlled magnetic bearing", "Faults").
-enum class FailureMode { PowerLoss, Sensor, Amplifier };
+/// SensorStuck: the sensor's reading freezes at its value at the failure
+/// instant (its rate reads zero).
+enum class FailureMode { PowerLoss, Sensor, Amplifier, SensorStuck };
 inline constexpr FailureMode kFailureModes[] = {FailureMode::PowerLoss, FailureMode::Sensor,
-                                                FailureMode::Amplifier};
+                                                FailureMode::Amplifier, FailureMode::SensorStuck};
 const char* keyword(FailureMode mode);
 /// The lateral axes of a controlled AMB a failure acts on (both: every
 /// element's only choice).
@@ -405,6 +420,9 @@ const char* keyword(MassDiscretisation mass);
 const char* keyword(RotorReduction reduction);
 inline constexpr AmbForceLaw kAmbForceLaws[] = {AmbForceLaw::Linearised, AmbForceLaw::Nonlinear};
 const char* keyword(AmbForceLaw law);
+inline constexpr AmbController kAmbControllers[] = {AmbController::Pid,
+                                                    AmbController::TransferFunction};
+const char* keyword(AmbController controller);
 inline constexpr FailureTrigger kFailureTriggers[] = {
     FailureTrigger::Time, FailureTrigger::Displacement, FailureTrigger::Channel};
 const char* keyword(FailureTrigger trigger);

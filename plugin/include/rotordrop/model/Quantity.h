@@ -45,6 +45,8 @@ enum class QuantityKind {
   Text,           // free text (a title, a file path, a set path or value)
   Name,           // an element name: letters, digits, '_' and '-'
   NameList,       // whitespace-separated element names
+  NumberList,     // whitespace-separated plain numbers in SI (a transfer
+                  // function's coefficients, each of its own dimension)
   Reference,      // the name of another element
   Choice,         // one of a fixed set of words
   FormatVersion,  // the model format version number
