@@ -11,6 +11,9 @@ namespace rotordrop::direct {
 
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
+// A damped frequency below this fraction of the natural one (a damping
+// ratio within 5e-13 of 1) is rounding of a real pole, not a resonance.
+constexpr double kRealPoleRelativeImaginary = 1e-6;
 }
 
 ClosedLoopPoles closedLoopPoles(const ModelDescription& model, double speed_rad_s) {
@@ -40,9 +43,14 @@ ClosedLoopPoles closedLoopPolesOf(const Eigen::VectorXcd& eigenvalues, double sp
       ++result.neutral_count;
       continue;
     }
-    if (lambda.imag() < 0) continue;  // its conjugate stands for the pair
+    // A double real pole (the x and y axes of a symmetric machine have the
+    // same ones) comes out of the QR iteration as a pair split by rounding,
+    // real +- i of order sqrt(eps) |lambda|: it is two real poles, not one
+    // complex pair whose conjugate stands for it.
+    const bool real = std::abs(lambda.imag()) <= kRealPoleRelativeImaginary * magnitude;
+    if (!real && lambda.imag() < 0) continue;  // its conjugate stands for the pair
     ClosedLoopPole pole;
-    pole.eigenvalue_1_s = lambda;
+    pole.eigenvalue_1_s = real ? std::complex<double>(lambda.real(), 0.0) : lambda;
     pole.natural_frequency_Hz = magnitude / kTwoPi;
     pole.damped_frequency_Hz = lambda.imag() / kTwoPi;
     pole.damping_ratio = -lambda.real() / magnitude;
