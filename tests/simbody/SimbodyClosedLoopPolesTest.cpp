@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/Polynomials.h"
 #include "common/OneMassAmbModel.h"
 #include "rotordrop/direct/BalancedEigenvalues.h"
 #include "rotordrop/direct/ClosedLoopPoles.h"
@@ -32,29 +33,10 @@ namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
 
-using Polynomial = std::vector<double>;  // ascending powers of s
-
-Polynomial times(const Polynomial& a, const Polynomial& b) {
-  Polynomial product(a.size() + b.size() - 1, 0.0);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) product[i + j] += a[i] * b[j];
-  return product;
-}
-
-Polynomial plus(Polynomial a, const Polynomial& b) {
-  if (a.size() < b.size()) a.resize(b.size(), 0.0);
-  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
-  return a;
-}
-
-std::vector<std::complex<double>> roots(const Polynomial& p) {
-  const int degree = static_cast<int>(p.size()) - 1;
-  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
-  for (int i = 0; i < degree; ++i) companion(0, i) = -p[degree - 1 - i] / p[degree];
-  for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1;
-  const Eigen::VectorXcd values = Eigen::EigenSolver<Eigen::MatrixXd>(companion).eigenvalues();
-  return {values.data(), values.data() + values.size()};
-}
+using test::Polynomial;
+using test::plus;
+using test::roots;
+using test::times;
 
 // One axis: m s^2 x = ki ic + ks x, the command ic* = -(kp + kI / s + kd s) x
 // and the current lag ic = ic* / (1 + tau s). Cleared of fractions:

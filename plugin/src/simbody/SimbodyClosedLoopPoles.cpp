@@ -3,36 +3,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "LevitatedAtRest.h"
 #include "rotordrop/direct/BalancedEigenvalues.h"
 
 namespace rotordrop {
 
 using namespace SimTK;
 
-namespace {
-
-// The homogeneous closed loop: nothing fails or is disturbed, no unbalance
-// forces it, the rotor starts at rest so that the equilibrium is the static
-// one (the direct linearisation's premises, LevitatedLinearisation.h).
-ModelDescription levitatedClosedLoop(ModelDescription model) {
-  model.failures.clear();
-  model.perturbations.clear();
-  for (auto& rotor : model.rotors) {
-    rotor.start_at_equilibrium = true;
-    rotor.initial_spin_rad_s = 0;
-    for (auto& disk : rotor.disks) disk.unbalance_kg_m = 0;
-  }
-  for (auto& station : model.stations) {
-    station.initial_spin_rad_s = 0;
-    station.unbalance_eccentricity_m = 0;
-  }
-  return model;
-}
-
-}  // namespace
 
 SimbodyClosedLoopModel::SimbodyClosedLoopModel(const ModelDescription& model) {
-  simbody_ = std::make_unique<SimbodyRotorModel>(levitatedClosedLoop(model));
+  simbody_ = std::make_unique<SimbodyRotorModel>(detail::levitatedAtRest(model));
   equilibrium_ = simbody_->makeInitialState();
   // A lumped rotor without a controlled AMB is not moved to its equilibrium
   // by makeInitialState; every machine is linearised about one here.

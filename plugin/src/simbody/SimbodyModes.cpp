@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "LevitatedAtRest.h"
 #include "rotordrop/direct/LevitatedLinearSystem.h"
 
 namespace rotordrop {
@@ -11,25 +12,6 @@ namespace rotordrop {
 using namespace SimTK;
 
 namespace {
-
-// The homogeneous system of the levitated machine: nothing fails or is
-// disturbed, no unbalance forces it, everything starts at rest so that the
-// equilibrium is the static one.
-ModelDescription levitatedModel(ModelDescription model) {
-  model.failures.clear();
-  model.perturbations.clear();
-  for (auto& rotor : model.rotors) {
-    rotor.start_at_equilibrium = true;
-    rotor.initial_spin_rad_s = 0;
-    for (auto& disk : rotor.disks) disk.unbalance_kg_m = 0;
-  }
-  for (auto& station : model.stations) {
-    station.initial_spin_rad_s = 0;
-    station.unbalance_eccentricity_m = 0;
-  }
-  for (auto& race : model.races) race.initial_spin_rad_s = 0;
-  return model;
-}
 
 // qdot = u of every coordinate, to the differences' rounding: A's top half
 // is [0, I]. Entries of A21 reach (w_max)^2; the top half is exact but for
@@ -41,7 +23,7 @@ constexpr double kKinematicTolerance = 1e-6;
 SimbodyModalModel::SimbodyModalModel(const ModelDescription& model) {
   if (!model.hasFlexibleRotor())
     (void)direct::levitatedMachine(model);  // throws the message that says what modes needs
-  simbody_ = std::make_unique<SimbodyRotorModel>(levitatedModel(model));
+  simbody_ = std::make_unique<SimbodyRotorModel>(detail::levitatedAtRest(model));
   equilibrium_ = simbody_->makeInitialState();
   simbody_->system().realize(equilibrium_, Stage::Acceleration);
   const ModelDescription& levitated = simbody_->description();
