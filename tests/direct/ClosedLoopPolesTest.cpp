@@ -21,6 +21,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/ClosedLoopPoleChecks.h"
 #include "common/Polynomials.h"
 #include "rotordrop/direct/ClosedLoopPoles.h"
 #include "rotordrop/direct/LevitatedLinearSystem.h"
@@ -60,6 +61,7 @@ std::string linearisedLaw(const Loop& l) {
          number(l.ks) + "\"";
 }
 
+using test::expectPoles;
 using test::Polynomial;
 using test::plus;
 using test::roots;
@@ -76,33 +78,6 @@ std::vector<std::complex<double>> expectedAxisPoles(const Loop& l) {
   return poles;
 }
 
-/// Every expected pole (Im >= 0 of each pair) is among the computed ones,
-/// and there are no others.
-void expectPoles(const direct::ClosedLoopPoles& computed,
-                 const std::vector<std::complex<double>>& expected_per_axis) {
-  std::vector<std::complex<double>> expected;
-  for (const auto& pole : expected_per_axis)
-    if (pole.imag() >= -1e-9 * std::abs(pole))
-      for (int axis = 0; axis < 2; ++axis) expected.push_back(pole);
-  ASSERT_EQ(computed.poles.size(), expected.size());
-  std::vector<bool> used(computed.poles.size(), false);
-  for (const auto& pole : expected) {
-    std::size_t best = 0;
-    double distance = HUGE_VAL;
-    for (std::size_t i = 0; i < computed.poles.size(); ++i)
-      if (!used[i] && std::abs(computed.poles[i].eigenvalue_1_s - pole) < distance) {
-        distance = std::abs(computed.poles[i].eigenvalue_1_s - pole);
-        best = i;
-      }
-    used[best] = true;
-    EXPECT_LT(distance, 1e-6 * std::abs(pole)) << "expected pole " << pole;
-    const auto& p = computed.poles[best];
-    EXPECT_NEAR(p.natural_frequency_Hz, std::abs(pole) / (2 * M_PI), 1e-6 * std::abs(pole));
-    EXPECT_NEAR(p.damping_ratio, -pole.real() / std::abs(pole), 1e-6);
-    EXPECT_EQ(p.stable, pole.real() < 0);
-  }
-}
-
 TEST(ClosedLoopPoles, RigidMassOnALinearisedAmbHasTheRootsOfItsCharacteristicPolynomial) {
   const Loop loop;
   const auto model = readModelString(oneMassModel(loop, linearisedLaw(loop)), "one_mass.xml");
@@ -111,7 +86,7 @@ TEST(ClosedLoopPoles, RigidMassOnALinearisedAmbHasTheRootsOfItsCharacteristicPol
   EXPECT_EQ(computed.state_count, 12);
   // The free spin: theta' = w, w' = 0.
   EXPECT_EQ(computed.neutral_count, 2);
-  expectPoles(computed, expectedAxisPoles(loop));
+  expectPoles(computed, expectedAxisPoles(loop), 1e-6);
   for (const auto& pole : computed.poles) EXPECT_TRUE(pole.stable);
 }
 
@@ -124,7 +99,7 @@ TEST(ClosedLoopPoles, NonlinearMagnetPairHasThePolesOfItsLinearisation) {
   const std::string law = "law=\"nonlinear\" magnet_constant=\"" + number(magnet_constant) +
                           "\" air_gap=\"" + number(air_gap_m) + "\"";
   const auto model = readModelString(oneMassModel(loop, law), "one_mass_nonlinear.xml");
-  expectPoles(direct::closedLoopPoles(model, 0.0), expectedAxisPoles(loop));
+  expectPoles(direct::closedLoopPoles(model, 0.0), expectedAxisPoles(loop), 1e-6);
 }
 
 TEST(ClosedLoopPoles, TooLittleProportionalGainLeavesARightHalfPlanePole) {
@@ -132,7 +107,7 @@ TEST(ClosedLoopPoles, TooLittleProportionalGainLeavesARightHalfPlanePole) {
   loop.kp = 0.5 * loop.ks / loop.ki;  // ki kp - ks = -ks / 2: a negative stiffness
   const auto model = readModelString(oneMassModel(loop, linearisedLaw(loop)), "unstable.xml");
   const auto computed = direct::closedLoopPoles(model, 0.0);
-  expectPoles(computed, expectedAxisPoles(loop));
+  expectPoles(computed, expectedAxisPoles(loop), 1e-6);
   int unstable = 0;
   for (const auto& pole : computed.poles)
     if (pole.eigenvalue_1_s.real() > 0) {

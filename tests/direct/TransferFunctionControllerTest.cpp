@@ -30,6 +30,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/ClosedLoopPoleChecks.h"
 #include "common/Polynomials.h"
 #include "common/OneMassAmbModel.h"
 #include "rotordrop/analysis/TrajectoryComparison.h"
@@ -176,6 +177,7 @@ INSTANTIATE_TEST_SUITE_P(BothEngines, TransferFunctionAmb, ::testing::Values(fal
                            return info.param ? "Simbody" : "Direct";
                          });
 
+using test::expectPoles;
 using test::Polynomial;
 using test::plus;
 using test::roots;
@@ -219,26 +221,9 @@ TEST(TransferFunctionAmbPoles, ClosedLoopPolesAreTheRootsOfTheLoopsCharacteristi
     characteristic = plus(characteristic, controller);
     std::vector<std::complex<double>> expected = roots(characteristic);
     expected.push_back(-1 / a.tau_amplifier_s);  // the coils' common mode
-    // Each pole (Im >= 0 of a pair) once per axis; the free spin is neutral.
-    std::vector<std::complex<double>> per_axis;
-    for (const auto& pole : expected)
-      if (pole.imag() >= -1e-9 * std::abs(pole)) per_axis.push_back(pole);
-    ASSERT_EQ(computed.poles.size(), 2 * per_axis.size());
+    // Each pole once per axis; the free spin is neutral.
     EXPECT_EQ(computed.neutral_count, 2);
-    std::vector<bool> used(computed.poles.size(), false);
-    for (const auto& pole : per_axis)
-      for (int axis = 0; axis < 2; ++axis) {
-        std::size_t best = 0;
-        double distance = HUGE_VAL;
-        for (std::size_t i = 0; i < computed.poles.size(); ++i)
-          if (!used[i] && std::abs(computed.poles[i].eigenvalue_1_s - pole) < distance) {
-            distance = std::abs(computed.poles[i].eigenvalue_1_s - pole);
-            best = i;
-          }
-        used[best] = true;
-        EXPECT_LT(distance, 1e-6 * std::abs(pole)) << "expected pole " << pole;
-        EXPECT_EQ(computed.poles[best].stable, pole.real() < 0) << pole;
-      }
+    expectPoles(computed, expected, 1e-6);
     // These designs stabilise the levitated mass.
     for (const auto& pole : computed.poles) EXPECT_TRUE(pole.stable) << pole.eigenvalue_1_s;
   }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/ClosedLoopPoleChecks.h"
 #include "common/Polynomials.h"
 #include "common/OneMassAmbModel.h"
 #include "rotordrop/direct/BalancedEigenvalues.h"
@@ -33,6 +34,7 @@ namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
 
+using test::expectPoles;
 using test::Polynomial;
 using test::plus;
 using test::roots;
@@ -55,34 +57,6 @@ std::vector<std::complex<double>> expectedAxisPoles(const test::OneMassAmb& a) {
   std::vector<std::complex<double>> poles = roots(characteristic);
   poles.push_back(-1 / a.tau_amplifier_s);
   return poles;
-}
-
-/// Every expected pole (Im >= 0 of each pair, twice: x and y) is among the
-/// computed ones to tolerance |lambda|, with its classification, and there
-/// are no others.
-void expectPoles(const direct::ClosedLoopPoles& computed,
-                 const std::vector<std::complex<double>>& expected_per_axis, double tolerance) {
-  std::vector<std::complex<double>> expected;
-  for (const auto& pole : expected_per_axis)
-    if (pole.imag() >= -1e-9 * std::abs(pole))
-      for (int axis = 0; axis < 2; ++axis) expected.push_back(pole);
-  ASSERT_EQ(computed.poles.size(), expected.size());
-  std::vector<bool> used(computed.poles.size(), false);
-  for (const auto& pole : expected) {
-    std::size_t best = 0;
-    double distance = HUGE_VAL;
-    for (std::size_t i = 0; i < computed.poles.size(); ++i)
-      if (!used[i] && std::abs(computed.poles[i].eigenvalue_1_s - pole) < distance) {
-        distance = std::abs(computed.poles[i].eigenvalue_1_s - pole);
-        best = i;
-      }
-    used[best] = true;
-    EXPECT_LT(distance, tolerance * std::abs(pole)) << "expected pole " << pole;
-    const auto& p = computed.poles[best];
-    EXPECT_NEAR(p.natural_frequency_Hz, std::abs(pole) / kTwoPi, tolerance * std::abs(pole));
-    EXPECT_NEAR(p.damping_ratio, -pole.real() / std::abs(pole), tolerance);
-    EXPECT_EQ(p.stable, pole.real() < 0);
-  }
 }
 
 ModelDescription oneMass(const test::OneMassAmb& amb) {

@@ -10,7 +10,6 @@ namespace rotordrop {
 
 using namespace SimTK;
 
-
 SimbodyClosedLoopModel::SimbodyClosedLoopModel(const ModelDescription& model) {
   simbody_ = std::make_unique<SimbodyRotorModel>(detail::levitatedAtRest(model));
   equilibrium_ = simbody_->makeInitialState();
@@ -24,17 +23,7 @@ SimbodyClosedLoopModel::SimbodyClosedLoopModel(const ModelDescription& model) {
                                std::to_string(result.iterations) + " Newton iterations");
   }
   simbody_->system().realize(equilibrium_, Stage::Acceleration);
-  const ModelDescription& levitated = simbody_->description();
-  for (std::size_t c = 0; c < simbody_->contacts().size(); ++c) {
-    const auto report = simbody_->contacts()[c].calcReport(equilibrium_);
-    if (!(report.penetration_m < 0))
-      throw std::runtime_error(
-          "contact '" + levitated.ring_contacts[c].name +
-          "' is closed at the static equilibrium with every element working (penetration " +
-          std::to_string(1e6 * report.penetration_m) +
-          " um): the machine is not levitated, and its linearisation with open contacts does "
-          "not describe it");
-  }
+  detail::requireOpenContacts(*simbody_, equilibrium_, "its linearisation");
   coordinates_ = simbody_->equilibriumCoordinates();
   element_states_ = simbody_->equilibriumElementStates(equilibrium_);
 }

@@ -26,17 +26,7 @@ SimbodyModalModel::SimbodyModalModel(const ModelDescription& model) {
   simbody_ = std::make_unique<SimbodyRotorModel>(detail::levitatedAtRest(model));
   equilibrium_ = simbody_->makeInitialState();
   simbody_->system().realize(equilibrium_, Stage::Acceleration);
-  const ModelDescription& levitated = simbody_->description();
-  for (std::size_t c = 0; c < simbody_->contacts().size(); ++c) {
-    const auto report = simbody_->contacts()[c].calcReport(equilibrium_);
-    if (!(report.penetration_m < 0))
-      throw std::runtime_error(
-          "contact '" + levitated.ring_contacts[c].name +
-          "' is closed at the static equilibrium with every bearing working (penetration " +
-          std::to_string(1e6 * report.penetration_m) +
-          " um): the machine is not levitated, and the modal analysis with open contacts does "
-          "not describe it");
-  }
+  detail::requireOpenContacts(*simbody_, equilibrium_, "the modal analysis");
   for (const auto& node : simbody_->nodes())
     for (const auto dof : {RotorNodeBody::X, RotorNodeBody::Y, RotorNodeBody::Tilt1,
                            RotorNodeBody::Tilt2})

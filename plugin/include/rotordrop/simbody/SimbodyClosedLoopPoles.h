@@ -50,8 +50,10 @@ namespace rotordrop {
 ///    (A state whose rate depends on the others but feeds back into nothing
 ///    would be decoupled the other way, a zero column; the plugin's
 ///    controllers have none, and the equilibrium would list it.)
-/// Races keep their own initial spin, as in the direct engine's
-/// linearisation. Lumped and flexible rotors alike.
+/// Races start at rest like the rotor (with every contact open, a race's
+/// spin couples to none of the linearised states; the direct engine's
+/// linearisation keeps their initial spin, and the two agree). Lumped and
+/// flexible rotors alike.
 class SimbodyClosedLoopModel {
  public:
   /// Builds the system and finds its equilibrium. Throws std::runtime_error
