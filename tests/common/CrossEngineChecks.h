@@ -42,4 +42,25 @@ inline double expectEnginesAgreeUpToTheFirstImpact(const ModelDescription& model
   return first_impact;
 }
 
+/// For runs that need not reach a ring (a levitated machine under a fault):
+/// the earliest first contact of any ring in either run (past the end if
+/// none is touched), with every station within tolerance_over_clearance of
+/// the first contact's clearance until then. Returns that time.
+inline double expectStationsAgreeBeforeAnyContact(const ModelDescription& model,
+                                                  const Trajectory& simbody,
+                                                  const Trajectory& direct_run,
+                                                  double tolerance_over_clearance) {
+  double until = model.simulation.end_time_s + 1;
+  for (std::size_t j = 0; j < model.ring_contacts.size(); ++j)
+    for (const Trajectory* t : {&simbody, &direct_run}) {
+      const double touch = firstContactTime(*t, j);
+      if (!std::isnan(touch)) until = std::min(until, touch);
+    }
+  const double clearance = model.ring_contacts.at(0).radial_clearance_m;
+  const std::vector<double> separation = largestStationSeparation(simbody, direct_run, until);
+  for (std::size_t i = 0; i < separation.size(); ++i)
+    EXPECT_LT(separation[i], tolerance_over_clearance * clearance) << model.stations[i].name;
+  return until;
+}
+
 }  // namespace rotordrop

@@ -13,6 +13,7 @@
 #include <limits>
 #include <string>
 
+#include "common/CrossEngineChecks.h"
 #include "common/OneMassAmbModel.h"
 #include "rotordrop/analysis/TrajectoryComparison.h"
 #include "rotordrop/direct/DirectEngine.h"
@@ -53,18 +54,9 @@ TEST(AmbFaultCrossEngine, SensorDriftAndOneAxisPowerLossAgreeInBothEngines) {
 
   // Up to the first impact, if the drive end reaches its ring (the drop is
   // the paper cases' business), else to the end.
-  double until = m.simulation.end_time_s + 1;
-  for (std::size_t j = 0; j < m.ring_contacts.size(); ++j)
-    for (const Trajectory* t : {&simbody, &direct_run}) {
-      const double touch = firstContactTime(*t, j);
-      if (!std::isnan(touch)) until = std::min(until, touch);
-    }
+  const double until = expectStationsAgreeBeforeAnyContact(m, simbody, direct_run, 3e-6);
   EXPECT_GT(until, t_f + 2e-3) << "the force decays over milliseconds, not in one step";
-
   const double clearance = m.ring_contacts[0].radial_clearance_m;
-  const std::vector<double> separation = largestStationSeparation(simbody, direct_run, until);
-  for (std::size_t i = 0; i < separation.size(); ++i)
-    EXPECT_LT(separation[i], 3e-6 * clearance) << m.stations[i].name;
 
   const double i0 = m.controlled_magnetic_bearings[0].bias_current_A;
   const double load = 0.5 * 192 * 9.81;

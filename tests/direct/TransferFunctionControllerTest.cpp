@@ -30,6 +30,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/CrossEngineChecks.h"
 #include "common/ClosedLoopPoleChecks.h"
 #include "common/Polynomials.h"
 #include "common/OneMassAmbModel.h"
@@ -260,18 +261,9 @@ TEST(TransferFunctionAmbCrossEngine, CompressorWithTransferFunctionsAndAStuckSen
   const Trajectory direct_run = simulateDirect(m);
   ASSERT_EQ(simbody.samples.size(), direct_run.samples.size());
 
-  double until = m.simulation.end_time_s + 1;
-  for (std::size_t j = 0; j < m.ring_contacts.size(); ++j)
-    for (const Trajectory* t : {&simbody, &direct_run}) {
-      const double touch = firstContactTime(*t, j);
-      if (!std::isnan(touch)) until = std::min(until, touch);
-    }
+  const double until = expectStationsAgreeBeforeAnyContact(m, simbody, direct_run, 3e-6);
   EXPECT_GT(until, t_f + 2e-3);
-
   const double clearance = m.ring_contacts[0].radial_clearance_m;
-  const std::vector<double> separation = largestStationSeparation(simbody, direct_run, until);
-  for (std::size_t i = 0; i < separation.size(); ++i)
-    EXPECT_LT(separation[i], 3e-6 * clearance) << m.stations[i].name;
 
   const double i0 = m.controlled_magnetic_bearings[0].bias_current_A;
   std::size_t compared = 0;
