@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "common/ShippedModels.h"
 #include "common/FlexibleTestModels.h"
 #include "common/LevitatedTestModels.h"
 #include "common/TestModels.h"
@@ -36,15 +37,7 @@ namespace fs = std::filesystem;
 const fs::path kSource = ROTORDROP_SOURCE_DIR;
 const fs::path kScratch = fs::path(ROTORDROP_BINARY_DIR) / "tests" / "model_writer_scratch";
 
-std::vector<fs::path> shippedModels() {
-  std::vector<fs::path> models;
-  for (const auto& entry : fs::recursive_directory_iterator(kSource / "models"))
-    if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
-        entry.path().parent_path().filename() != "studies")
-      models.push_back(entry.path());
-  std::sort(models.begin(), models.end());
-  return models;
-}
+using test::shippedModels;
 
 /// A flexible machine that uses every element the lumped test rigs do not:
 /// material by Poisson's ratio, a geometry-form disk, housings on mounts,
@@ -350,7 +343,7 @@ TEST(ModelWriter, AHandChangedWrittenFileReadsBackWithTheChange) {
   std::ofstream(edited) << written;
   const ModelDescription read_back = readModelFile(edited.string());
   EXPECT_EQ(modelDifference(model, read_back),
-            "magnetic_bearings[1] (amb_de).stiffness_N_m: 2.5e+07 != 3e+07");
+            "magnetic_bearings[1] (amb_de).stiffness: 2.5e+07 != 3e+07");
   ModelDescription expected = model;
   expected.magnetic_bearings[1].stiffness_N_m = 3e7;
   EXPECT_EQ(modelDifference(expected, read_back), "");
@@ -363,7 +356,7 @@ TEST(ModelComparison, NamesTheFirstDifference) {
   b.ring_contacts[1].stick_stiffness_N_m = 2e8;
   b.simulation.end_time_s = 1;
   EXPECT_EQ(modelDifference(a, b), "ring_contacts[1] (" + a.ring_contacts[1].name +
-                                       ").stick_stiffness_N_m: 1e+08 != 2e+08");
+                                       ").stick_stiffness: 1e+08 != 2e+08");
   b = a;
   b.stations.pop_back();
   EXPECT_EQ(modelDifference(a, b), "stations.size(): " + std::to_string(a.stations.size()) +
@@ -371,10 +364,19 @@ TEST(ModelComparison, NamesTheFirstDifference) {
   b = a;
   b.ring_contacts[2].friction_law = FrictionLaw::None;
   EXPECT_EQ(modelDifference(a, b), "ring_contacts[2] (" + a.ring_contacts[2].name +
-                                       ").friction_law: stribeck != none");
+                                       ").friction: stribeck != none");
   b = a;
   b.failures[0].elements.push_back("x");
   EXPECT_NE(modelDifference(a, b).find("failures[0].elements: '"), std::string::npos);
+  // Compared through its declaration; the hand-written comparison had missed it.
+  b = a;
+  b.simulation.dissipation_channels = !a.simulation.dissipation_channels;
+  EXPECT_NE(modelDifference(a, b).find("simulation.dissipation_channels: "), std::string::npos)
+      << modelDifference(a, b);
+  // Unbound members are still compared by hand, under their member names.
+  b = a;
+  b.ring_contacts[0].kinetic_friction += 0.01;
+  EXPECT_NE(modelDifference(a, b).find(").kinetic_friction: "), std::string::npos);
   // Where a value came from is not part of the model.
   b = a;
   b.source_file = "elsewhere.xml";

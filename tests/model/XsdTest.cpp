@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/ShippedModels.h"
 #include "common/TestDirectory.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/model/ModelSchema.h"
@@ -93,17 +94,7 @@ TEST(ModelXsd, DeclaresEveryElementAndAttributeOfTheTable) {
   }
 }
 
-std::vector<fs::path> shippedModels() {
-  std::vector<fs::path> models;
-  for (const auto& entry : fs::recursive_directory_iterator(kSource / "models"))
-    if (entry.is_regular_file() && entry.path().extension() == ".xml") models.push_back(entry.path());
-  // Study files are not models: their own schema and tests are in tests/study.
-  models.erase(std::remove_if(models.begin(), models.end(),
-                              [](const fs::path& p) { return p.parent_path().filename() == "studies"; }),
-               models.end());
-  std::sort(models.begin(), models.end());
-  return models;
-}
+using test::shippedModels;
 
 TEST(ModelXsd, TheShippedModelsAreAllFound) {
   const std::vector<fs::path> models = shippedModels();

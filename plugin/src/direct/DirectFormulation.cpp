@@ -10,6 +10,7 @@
 
 #include "DirectElementFactory.h"
 #include "RingContactElement.h"
+#include "rotordrop/model/DeclaredRanges.h"
 #include "rotordrop/model/StepSizeBound.h"
 
 namespace rotordrop::direct {
@@ -81,6 +82,8 @@ ReducedBasis reducedBasis(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& st
 }  // namespace
 
 DirectFormulation::DirectFormulation(const ModelDescription& model) {
+  // A model built in code gets the reader's range checks here.
+  requireDeclaredRanges(model);
   station_count_ = static_cast<int>(model.stations.size());
   body_count_ = station_count_ + static_cast<int>(model.races.size());
   gx_ = model.gravity_m_s2[0];

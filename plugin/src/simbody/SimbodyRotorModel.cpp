@@ -12,6 +12,7 @@
 #include "rotordrop/simbody/MagneticBearing.h"
 #include "rotordrop/simbody/RaceSupport.h"
 #include "rotordrop/simbody/ShaftCoupling.h"
+#include "rotordrop/model/DeclaredRanges.h"
 #include "rotordrop/model/HertzPointContact.h"
 #include "rotordrop/trajectory/ModelOutputChannels.h"
 
@@ -48,6 +49,8 @@ double lengthScale(const ModelDescription& model) {
 SimbodyRotorModel::SimbodyRotorModel(const ModelDescription& model)
     : model_(model), matter_(system_), forces_(system_),
       channels_(modelOutputChannels(model)) {
+  // A model built in code gets the reader's range checks here.
+  requireDeclaredRanges(model_);
   system_.setDefaultLengthScale(lengthScale(model_));
   // Contact and bearing dynamics have periods of about a millisecond.
   system_.setDefaultTimeScale(1e-3);

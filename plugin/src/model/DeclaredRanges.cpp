@@ -1,0 +1,57 @@
+#include "rotordrop/model/DeclaredRanges.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "DescriptionLists.h"
+#include "rotordrop/model/ModelDescription.h"
+#include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/model/Quantity.h"
+
+namespace rotordrop {
+namespace {
+
+std::string shownValue(double value_si, QuantityKind kind) {
+  if (!std::isfinite(value_si)) {
+    std::ostringstream text;
+    text << value_si;
+    return text.str();
+  }
+  std::string shown = formatQuantity(value_si, kind);
+  return shown;
+}
+
+}  // namespace
+
+void requireDeclaredRanges(std::type_index owner, const void* description, const std::string& name) {
+  bool declared = false;
+  for (const ElementSchema& element : modelSchema()) {
+    for (const AttributeSchema& attribute : element.attributes) {
+      const AttributeBinding& binding = attribute.binding;
+      if (!binding.bound() || binding.owner != owner) continue;
+      declared = true;
+      if (!isNumericKind(attribute.kind)) continue;
+      const double value = binding.get_number(description);
+      const bool finite = std::isfinite(value);
+      if (finite && attribute.range.contains(value)) continue;
+      const std::string label = "<" + element.name + ">" + (name.empty() ? "" : " '" + name + "'");
+      const std::string what =
+          attribute.phrase.empty() ? quantityDimension(attribute.kind).phrase : attribute.phrase;
+      throw std::invalid_argument(
+          label + ": " + attribute.name + " is " + shownValue(value, attribute.kind) +
+          "; expected " + (finite ? attribute.range.text() : std::string("a finite number")) +
+          " (" + what + ")");
+    }
+  }
+  if (!declared)
+    throw std::logic_error("requireDeclaredRanges: the schema binds no attribute to this type");
+}
+
+void requireDeclaredRanges(const ModelDescription& model) {
+  forEachDescription(model, [](const auto& description, const std::string& name) {
+    requireDeclaredRanges(description, name);
+  });
+}
+
+}  // namespace rotordrop

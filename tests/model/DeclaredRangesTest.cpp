@@ -1,0 +1,79 @@
+// Descriptions built in code are held to the ranges the schema declares, as
+// the reader holds a file to them; every shipped model, which the reader
+// accepted with those ranges, passes the same check.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "common/ShippedModels.h"
+#include "common/TestModels.h"
+#include "rotordrop/model/DeclaredRanges.h"
+#include "rotordrop/model/ModelReader.h"
+#include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/model/Quantity.h"
+
+namespace rotordrop {
+namespace {
+
+std::string messageOf(const std::function<void()>& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(DeclaredRanges, EveryShippedModelIsWithinTheRangesItWasReadWith) {
+  const auto models = test::shippedModels();
+  ASSERT_GE(models.size(), 10u);
+  for (const auto& path : models) {
+    const ModelDescription model = readModelFile(path.string());
+    EXPECT_NO_THROW(requireDeclaredRanges(model)) << path;
+  }
+  EXPECT_NO_THROW(requireDeclaredRanges(test::allElementsRig()));
+}
+
+TEST(DeclaredRanges, ANegativeStiffnessBuiltInCodeIsRefusedWithTheDeclaredRange) {
+  MagneticBearingDescription amb;
+  amb.name = "amb1";
+  amb.stiffness_N_m = -5;
+  const AttributeSchema* stiffness = findElementSchema("magnetic_bearing")->attribute("stiffness");
+  ASSERT_NE(stiffness, nullptr);
+  EXPECT_EQ(messageOf([&] { requireDeclaredRanges(amb, amb.name); }),
+            "<magnetic_bearing> 'amb1': stiffness is -5 N/m; expected " + stiffness->range.text() +
+                " (" + quantityDimension(QuantityKind::Stiffness).phrase + ")");
+  amb.stiffness_N_m = 1e6;
+  EXPECT_NO_THROW(requireDeclaredRanges(amb, amb.name));
+  amb.damping_N_s_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(messageOf([&] { requireDeclaredRanges(amb, amb.name); })
+                .find("damping is nan; expected a finite number"),
+            std::string::npos);
+}
+
+TEST(DeclaredRanges, TheWholeModelIsCheckedIncludingSettingsAndRotorParts) {
+  ModelDescription model = test::allElementsRig();
+  model.ring_contacts.back().radial_clearance_m = 0;
+  EXPECT_NE(messageOf([&] { requireDeclaredRanges(model); })
+                .find("<ring_contact> '" + model.ring_contacts.back().name +
+                      "': clearance is 0 m; expected > 0 (a radial clearance)"),
+            std::string::npos)
+      << messageOf([&] { requireDeclaredRanges(model); });
+  model = test::allElementsRig();
+  model.simulation.accuracy = 2;
+  EXPECT_NE(messageOf([&] { requireDeclaredRanges(model); }).find("<simulation>: accuracy is 2"),
+            std::string::npos);
+}
+
+TEST(DeclaredRanges, ATypeTheSchemaDoesNotDescribeIsAProgrammingError) {
+  const int not_a_description = 0;
+  EXPECT_THROW(requireDeclaredRanges(not_a_description, ""), std::logic_error);
+}
+
+}  // namespace
+}  // namespace rotordrop
