@@ -1,9 +1,10 @@
-// docs/model-format.md documents exactly the schema the reader uses: every
-// element, attribute, unit and default, and nothing the schema lacks. Its
-// example model must read without error.
+// docs/model-format.md documents exactly the schema the reader uses: its
+// attribute tables are the ones generated from the schema, it documents
+// nothing the schema lacks, and its example models read without error.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rotordrop/model/ModelFormatTables.h"
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/Quantity.h"
@@ -78,35 +80,60 @@ std::map<std::string, std::map<std::string, std::vector<std::string>>> documente
   return elements;
 }
 
-TEST(ModelFormatDocs, EveryElementAndAttributeOfTheSchemaIsDocumented) {
-  const auto documented = documentedElements(readDocs());
-  for (const auto& element : modelSchema()) {
-    const auto section = documented.find(element.name);
-    ASSERT_NE(section, documented.end()) << "no section ### `<" << element.name << ">`";
-    for (const auto& attribute : element.attributes) {
-      const auto row = section->second.find(attribute.name);
-      ASSERT_NE(row, section->second.end())
-          << "<" << element.name << "> attribute '" << attribute.name << "' is not documented";
-      const std::vector<std::string>& cell = row->second;
-      ASSERT_EQ(cell.size(), 6u) << element.name << "." << attribute.name;
-      // Unit column: the SI unit, or a dash for values without units.
-      std::string unit = "—";
-      if (attribute.kind == QuantityKind::ContactStiffness) unit = "N/m^n";
-      else if (isNumericKind(attribute.kind) && !quantityDimension(attribute.kind).si_unit.empty())
-        unit = quantityDimension(attribute.kind).si_unit;
-      EXPECT_EQ(cell[2], unit) << element.name << "." << attribute.name;
-      // Default column.
-      if (attribute.required) EXPECT_EQ(cell[3], "required") << element.name << "." << attribute.name;
-      else if (!attribute.default_value.empty())
-        EXPECT_EQ(cell[3], "`" + attribute.default_value + "`") << element.name << "." << attribute.name;
-      else EXPECT_EQ(cell[3], attribute.default_note) << element.name << "." << attribute.name;
-      // Range column: the schema's range for numbers, a dash otherwise.
-      EXPECT_EQ(cell[4], isNumericKind(attribute.kind) ? attribute.range.text() : "—")
-          << element.name << "." << attribute.name;
-      for (const auto& word : attribute.choices)
-        EXPECT_NE(cell[1].find("`" + word + "`"), std::string::npos)
-            << element.name << "." << attribute.name << " choice " << word;
+/// Element name -> the text of its section's attribute table: the header
+/// row and the '|' lines after it, each with its '\n'.
+std::map<std::string, std::string> documentedTables(const std::string& docs) {
+  std::map<std::string, std::string> tables;
+  std::string current;
+  bool in_table = false;
+  for (const auto& line : lines(docs)) {
+    if (line.rfind("#", 0) == 0) {
+      current.clear();
+      in_table = false;
+      const std::string prefix = "### `<";
+      if (line.rfind(prefix, 0) == 0) current = line.substr(prefix.size(), line.find(">`") - prefix.size());
+      continue;
     }
+    if (current.empty()) continue;
+    if (line == "| Attribute | Kind | SI unit | Default | Range | Meaning |" && !tables.count(current))
+      in_table = true;
+    else if (line.rfind("|", 0) != 0)
+      in_table = false;
+    if (in_table) tables[current] += line + "\n";
+  }
+  return tables;
+}
+
+// The tables are generated from the schema (ModelFormatTables.h); a table
+// edited by hand, or a schema changed without regenerating, fails here, and
+// the regenerated document is written to the build folder.
+TEST(ModelFormatDocs, EveryElementsTableIsTheGeneratedOne) {
+  const std::string docs = readDocs();
+  const auto tables = documentedTables(docs);
+  for (const auto& element : modelSchema()) {
+    const auto table = tables.find(element.name);
+    if (table == tables.end()) {
+      ADD_FAILURE() << "no section ### `<" << element.name << ">` with an attribute table";
+      continue;
+    }
+    const std::vector<std::string> documented = lines(table->second);
+    const std::vector<std::string> generated = lines(attributeTableMarkdown(element));
+    std::string differences;
+    for (std::size_t i = 0; i < std::max(documented.size(), generated.size()); ++i) {
+      const std::string doc_line = i < documented.size() ? documented[i] : "(none)";
+      const std::string generated_line = i < generated.size() ? generated[i] : "(none)";
+      if (doc_line != generated_line)
+        differences += "\n  documented: " + doc_line + "\n  generated:  " + generated_line;
+    }
+    EXPECT_TRUE(differences.empty()) << "the table of <" << element.name << ">:" << differences;
+  }
+  const std::string regenerated = withGeneratedAttributeTables(docs, modelSchema());
+  if (regenerated != docs) {
+    const std::string fresh = std::string(ROTORDROP_BINARY_DIR) + "/model-format.md";
+    std::ofstream(fresh, std::ios::binary) << regenerated;
+    const std::string shipped = std::string(ROTORDROP_SOURCE_DIR) + "/docs/model-format.md";
+    FAIL() << '"' << shipped << "\" differs from its regenerated tables; after changing the schema "
+           << "table run\n  cp \"" << fresh << "\" \"" << shipped << '"';
   }
 }
 

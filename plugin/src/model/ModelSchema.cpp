@@ -745,7 +745,8 @@ std::vector<ElementSchema> buildSchema() {
          derived("denominator", K::NumberList, "required with controller transfer_function",
                  "a_n ... a_0 of C(s), highest power of s first, a_n != 0, n <= 8"),
          ranged(derived("current_limit", K::Current, "absent: the bias current",
-                        "i_max, amplifier saturation of |ic|"),
+                        "i_max, amplifier saturation of |ic| (at most the bias current with "
+                        "law nonlinear)"),
                 kPositive, "a current limit"),
          bound(ranged(optional("amplifier_time_constant", K::Time, "1e-4",
                                "time constant of the coil currents following the command"),
