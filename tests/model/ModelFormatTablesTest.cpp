@@ -160,6 +160,14 @@ TEST(ModelFormatTables, AnElementWithoutASectionGetsOneAfterItsPredecessor) {
             "| Attribute | Kind | SI unit | Default | Range | Meaning |\n|---|---|---|---|---|---|\n");
 }
 
+TEST(ModelFormatTables, ADocumentWithoutSectionsGetsThemAtItsEnd) {
+  ElementSchema ring("ring", false, false, {}, "a ring");
+  EXPECT_EQ(withGeneratedAttributeTables("# Format\n", {ring, gasket()}),
+            "# Format\n\n### `<ring>`\n\nA ring.\n\n"
+            "| Attribute | Kind | SI unit | Default | Range | Meaning |\n|---|---|---|---|---|---|\n"
+            "\n### `<gasket>`\n\nFlat gasket.\n\n" + kGasketTable + "\n");
+}
+
 TEST(ModelFormatTables, KeepsAMissingFinalNewline) {
   EXPECT_EQ(withGeneratedAttributeTables("Text without sections", {}), "Text without sections");
   EXPECT_EQ(withGeneratedAttributeTables("", {}), "");

@@ -245,7 +245,11 @@ std::string withGeneratedAttributeTables(const std::string& docs,
         break;
       }
     std::vector<std::string> inserted;
-    if (at > 0 && at == lines.text.size() && !isBlank(lines.text[at - 1])) inserted.push_back("");
+    // At the end of a document whose last line is text, the first new
+    // section needs a blank line before its heading; later ones follow the
+    // blank line that ends the one before.
+    if (at > 0 && at == lines.text.size() && !isBlank(lines.text[at - 1]) && !edits.count(at))
+      inserted.push_back("");
     const std::vector<std::string> section = newSection(schema[e]);
     inserted.insert(inserted.end(), section.begin(), section.end());
     insertBefore(at, inserted);
