@@ -80,6 +80,18 @@ TEST(ModelFormatTables, RendersEveryKindOfRowAsTheDocumentWritesIt) {
   EXPECT_EQ(attributeTableMarkdown(seal()), kSealTable);
 }
 
+TEST(ModelFormatTables, AnElementTagInADocIsSetAsCodeSoThatMarkdownKeepsIt) {
+  AttributeSchema housing = attribute("housing", QuantityKind::Reference,
+                                      "<housing> that carries the stator, not `<race>` a < b");
+  housing.default_note = "absent: the ground, or a <mount>";
+  const std::string table =
+      attributeTableMarkdown(ElementSchema("seal", true, false, {housing}, "seal"));
+  EXPECT_NE(table.find("| absent: the ground, or a `<mount>` | — | `<housing>` that carries the "
+                       "stator, not `<race>` a < b |"),
+            std::string::npos)
+      << table;
+}
+
 TEST(ModelFormatTables, AChoiceListsItsWordsInOrder) {
   AttributeSchema mode = attribute("mode", QuantityKind::Choice, "");
   mode.choices = {"a", "b|c", "d"};

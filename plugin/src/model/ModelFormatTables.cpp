@@ -24,6 +24,30 @@ std::string cellText(const std::string& text) {
   return escaped;
 }
 
+/// Free text for a cell: '|' escaped, and an element tag written in the
+/// schema's doc strings ("<housing> that carries the stator") set as code,
+/// since a markdown renderer would take a bare <housing> for an HTML tag and
+/// drop it.
+std::string proseCell(const std::string& text) {
+  std::string quoted;
+  bool in_code = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '`') in_code = !in_code;
+    if (!in_code && text[i] == '<') {
+      std::size_t end = i + 1;
+      while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '_'))
+        ++end;
+      if (end > i + 1 && end < text.size() && text[end] == '>') {
+        quoted += "`" + text.substr(i, end + 1 - i) + "`";
+        i = end;
+        continue;
+      }
+    }
+    quoted += text[i];
+  }
+  return cellText(quoted);
+}
+
 /// The kinds whose values are text have no phrase in Quantity.cpp (its
 /// phrases are of the numeric dimensions, for messages): these are the
 /// words the documentation has always used for them.
@@ -75,8 +99,8 @@ std::string rangeText(const AttributeSchema& attribute) {
 
 std::string attributeRow(const AttributeSchema& attribute) {
   return "| `" + cellText(attribute.name) + "` | " + attributeKindText(attribute) + " | " +
-         cellText(unitText(attribute)) + " | " + cellText(defaultText(attribute)) + " | " +
-         cellText(rangeText(attribute)) + " | " + cellText(attribute.doc) + " |\n";
+         cellText(unitText(attribute)) + " | " + proseCell(defaultText(attribute)) + " | " +
+         cellText(rangeText(attribute)) + " | " + proseCell(attribute.doc) + " |\n";
 }
 
 // ---------------------------------------------------------------------------

@@ -1,9 +1,11 @@
 #pragma once
 // The one table of the model file format: every element, every attribute, its
 // kind, whether it is required, its default and its valid range. The reader
-// accepts exactly what is listed here; a test checks docs/model-format.md
-// against it, and the XML Schema models/rotordrop-model.xsd is generated from
-// it, so the parser, the documentation and the XSD cannot drift apart.
+// accepts exactly what is listed here; docs/model-format.md's attribute
+// tables (ModelFormatTables.h) and the XML Schema models/rotordrop-model.xsd
+// are generated from it, and the model writer, the model comparison and the
+// declared-range checks of descriptions built in code (DeclaredRanges.h) work
+// from its bindings, so none of them can drift apart.
 
 #include <cstdint>
 #include <functional>
