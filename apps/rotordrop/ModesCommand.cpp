@@ -136,7 +136,12 @@ so without the torsion modes and the neutral spin eigenvalues of the direct
 linearisation; the same closed_loop_poles.csv. The stability margins and
 the sensitivity figure need the loops' inputs and outputs, which only the
 direct linearisation has: not computed with --engine simbody (run --engine
-direct for them). --engine both is not offered for such a model.
+direct for them). With --engine both the direct engine's results are
+written, and at the design speed its poles with the spin angles and rates
+held and the contacts frictionless (the plugin's state set) are paired one
+to one with the plugin's and compared: the largest relative difference
+|lambda_simbody - lambda_direct| / |lambda_direct| against --tolerance (exit
+status 3 beyond it, or when the two find different numbers of poles).
 Not computed for such a model (they need the machine as M, C, G, K, which a
 controller's states are not): the Campbell diagram, the 1x critical speeds,
 the mode shapes and whirl directions, their figures.
@@ -342,6 +347,40 @@ double compareEngines(std::ostream& out, const std::vector<direct::Mode>& direct
   return largest;
 }
 
+/// The two engines' closed-loop poles at one speed, paired one to one
+/// (direct::matchPoles): the lowest `shown` printed, the largest relative
+/// difference returned (infinite when the sets differ in size or in
+/// stability).
+double compareClosedLoopEngines(std::ostream& out, const direct::ClosedLoopPoles& direct_poles,
+                                const direct::ClosedLoopPoles& simbody_poles, double speed_rpm,
+                                int shown) {
+  out << "\nengines at the design speed " << format("%.6g", speed_rpm)
+      << " rpm: direct (spin angles and rates held, frictionless, as the plugin is linearised) "
+         "against simbody:\n"
+         "  pole  direct [Hz]   simbody [Hz]  relative difference  damping ratio direct / simbody\n";
+  double largest = 0;
+  int printed = 0;
+  for (const direct::PolePair& pair : direct::matchPoles(direct_poles, simbody_poles)) {
+    const auto& d = direct_poles.poles[pair.reference];
+    const auto& s = simbody_poles.poles[pair.other];
+    largest = std::max(largest, d.stable == s.stable ? pair.relative_difference : HUGE_VAL);
+    if (printed++ >= shown) continue;
+    char line[200];
+    std::snprintf(line, sizeof line, "  %4zu  %11.7g  %12.7g  %19.2e  %15.5g / %.5g%s\n",
+                  pair.reference + 1, d.natural_frequency_Hz, s.natural_frequency_Hz,
+                  pair.relative_difference, d.damping_ratio, s.damping_ratio,
+                  d.stable == s.stable ? "" : "  (stable in one engine only)");
+    out << line;
+  }
+  if (printed > shown) out << "  (" << printed - shown << " more poles paired and compared)\n";
+  if (direct_poles.poles.size() != simbody_poles.poles.size()) {
+    out << "  the engines found " << direct_poles.poles.size() << " and " << simbody_poles.poles.size()
+        << " poles\n";
+    largest = HUGE_VAL;
+  }
+  return largest;
+}
+
 void printPoles(std::ostream& out, const direct::ClosedLoopPoles& poles, int shown) {
   out << "  pole  natural freq [Hz]  damped freq [Hz]  damping ratio [-]  eigenvalue re [1/s]  "
          "im [1/s]  stable\n";
@@ -380,11 +419,8 @@ int unstableCount(const direct::ClosedLoopPoles& poles) {
 /// rotordrop modes for a model with controlled magnetic bearings: the
 /// closed-loop poles, since the controller's states are no K or C.
 int runClosedLoop(const Options& options, const ModelDescription& model) {
-  if (options.engine == "both")
-    throw UsageError("--engine both: the closed-loop poles of a model with a "
-                     "<controlled_magnetic_bearing> come from one engine at a time; use --engine "
-                     "direct (poles and stability margins) or --engine simbody (poles)");
   const bool use_simbody = options.engine == "simbody";
+  const bool compare_engines = options.engine == "both";
   const double design_speed_rad_s =
       model.rotors.empty() ? (model.stations.empty() ? 0.0 : model.stations[0].initial_spin_rad_s)
                            : model.rotors[0].initial_spin_rad_s;
@@ -442,6 +478,22 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
               ? std::string("the closed loop is STABLE at the design speed (every pole has Re < 0)\n")
               : "the closed loop is UNSTABLE at the design speed: " + std::to_string(design_unstable) +
                     " eigenvalue(s) with Re >= 0\n");
+
+  int code = kExitSuccess;
+  if (compare_engines) {
+    ProgressBar progress("Simbody closed-loop poles");
+    const direct::ClosedLoopPoles held =
+        direct::closedLoopPolesWithSpinsHeld(model, design_speed_rad_s);
+    const direct::ClosedLoopPoles plugin = SimbodyClosedLoopModel(model).poles(design_speed_rad_s);
+    progress.finish();
+    const double largest = compareClosedLoopEngines(out, held, plugin,
+                                                    design_speed_rad_s / kRadPerSPerRpm, 3 * options.modes);
+    const bool agree = largest <= options.tolerance;
+    out << "largest relative difference of the poles: " << format("%.3g", largest) << " (tolerance "
+        << format("%.3g", options.tolerance) << "): "
+        << (agree ? "the engines agree" : "the engines DISAGREE") << '\n';
+    if (!agree) code = kExitDisagree;
+  }
 
   if (results.size() > 1) {
     out << "\nover the speeds from " << format("%.6g", speeds.from_rpm) << " to "
@@ -548,9 +600,9 @@ int runClosedLoop(const Options& options, const ModelDescription& model) {
   if (!figure_error.empty()) {
     std::cerr << "rotordrop modes: figure not drawn: " << figure_error << "\nthe numeric results are in "
               << out_dir.string() << " (--no-plot skips the figure)\n";
-    return kExitFiguresFailed;
+    return code == kExitSuccess ? kExitFiguresFailed : code;
   }
-  return kExitSuccess;
+  return code;
 }
 
 int runModes(const Options& options) {
@@ -698,12 +750,13 @@ std::function<int()> setupModes(CLI::App& app) {
                  "more than --tolerance). With a\n"
                  "<controlled_magnetic_bearing>: direct gives the\n"
                  "closed-loop poles and stability margins, simbody\n"
-                 "the poles only, both is refused")
+                 "the poles only, both direct's and the poles compared")
       ->check(CLI::IsMember({"direct", "simbody", "both"}))
       ->type_name("NAME");
   app.add_option("--tolerance", options->tolerance,
                  "with --engine both: the largest relative difference\n"
-                 "of the natural frequencies that counts as agreement\n"
+                 "of the natural frequencies (or of the closed-loop\n"
+                 "poles) that counts as agreement\n"
                  "(default 1e-3)")
       ->check(positiveNumber())
       ->type_name("F");

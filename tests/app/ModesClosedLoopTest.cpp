@@ -138,12 +138,30 @@ TEST(ModesClosedLoop, SimbodyEngineWritesThePluginsPolesAndNoMargins) {
   EXPECT_GT(at_design, 2 * 10);
 }
 
-TEST(ModesClosedLoop, BothEnginesIsAUsageErrorThatNamesTheOthers) {
-  const Outcome run = runApp("modes " + kModels + "/compressor/drop_controlled_ambs.xml --engine both --out " +
-                             scratch("modes_closed_loop_both").string());
-  EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.output.find("--engine direct"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("--engine simbody"), std::string::npos) << run.output;
+// The two engines reach the closed loop by independent routes; paired one to
+// one their poles agree to about 1e-9 (SimbodyClosedLoopPolesTest), far
+// inside the default tolerance and far outside 1e-14, which the finite
+// differences of the plugin's linearisation cannot meet.
+TEST(ModesClosedLoop, BothEnginesComparesThePolesAndSaysWhetherTheyAgree) {
+  const std::string command = "modes " + kModels + "/compressor/drop_controlled_ambs.xml --engine both --no-plot";
+  const Outcome run = runApp(command + " --out " + scratch("modes_closed_loop_both").string(), Streams::Both);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* text : {"engines at the design speed 12000 rpm: direct (spin angles and rates held",
+                           "relative difference", "the engines agree", "stability margins at 12000 rpm",
+                           "closed_loop_poles.csv,stability_margins.csv"})
+    EXPECT_NE(run.output.find(text), std::string::npos) << text << "\n" << run.output;
+  const std::string marker = "largest relative difference of the poles: ";
+  const auto at = run.output.find(marker);
+  ASSERT_NE(at, std::string::npos) << run.output;
+  const double largest = std::stod(run.output.substr(at + marker.size()));
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(largest, 1e-6);
+
+  const Outcome strict = runApp(command + " --tolerance 1e-14 --out " +
+                                    scratch("modes_closed_loop_both_strict").string(),
+                                Streams::Both);
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
+  EXPECT_NE(strict.output.find("the engines DISAGREE"), std::string::npos) << strict.output;
 }
 
 }  // namespace

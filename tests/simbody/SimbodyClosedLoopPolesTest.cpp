@@ -108,23 +108,6 @@ TEST(SimbodyClosedLoopPoles, TooLittleProportionalGainGivesARightHalfPlanePole) 
 // not name them, so its model is given frictionless contacts instead: open,
 // a contact applies no force with any friction law, and only its bristle
 // states (whose own eigenvalues are no pole of the machine) go.
-Eigen::VectorXcd directPolesWithTheSpinsHeld(ModelDescription model, double speed_rad_s) {
-  for (auto& contact : model.ring_contacts) contact.friction_law = FrictionLaw::None;
-  const direct::LevitatedLinearisation linear = direct::linearisedLevitatedMachine(model, speed_rad_s);
-  const direct::DirectFormulation formulation(model);
-  std::vector<bool> held(formulation.stateSize(), false);
-  for (int k = 0; k < formulation.bodyCount(); ++k) {
-    held[formulation.positionOffset(k) + 2] = true;
-    held[formulation.velocityOffset(k) + 2] = true;
-  }
-  std::vector<Eigen::Index> kept;
-  for (Eigen::Index i = 0; i < formulation.stateSize(); ++i)
-    if (!held[i]) kept.push_back(i);
-  Eigen::MatrixXd reduced(kept.size(), kept.size());
-  for (std::size_t r = 0; r < kept.size(); ++r)
-    for (std::size_t c = 0; c < kept.size(); ++c) reduced(r, c) = linear.state_matrix(kept[r], kept[c]);
-  return direct::balancedEigenvalues(reduced);
-}
 
 // The two engines reach the same linear closed loop by independent routes
 // (Simbody's multibody dynamics of node bodies with the plugin's AMB, and
@@ -148,27 +131,20 @@ TEST(SimbodyClosedLoopPoles, ShippedCompressorOnControlledAmbsHasTheDirectEngine
     SCOPED_TRACE(std::to_string(speed) + " rad/s");
     const direct::ClosedLoopPoles plugin = simbody.poles(speed);
     const direct::ClosedLoopPoles direct =
-        direct::closedLoopPolesOf(directPolesWithTheSpinsHeld(model, speed), speed);
+        direct::closedLoopPolesWithSpinsHeld(model, speed);
     ASSERT_EQ(plugin.poles.size(), direct.poles.size());
     EXPECT_EQ(plugin.neutral_count, direct.neutral_count);
     // One to one: each direct pole takes the nearest plugin pole not yet taken.
-    std::vector<bool> used(plugin.poles.size(), false);
     double largest = 0;
     int unstable = 0;
-    for (const auto& d : direct.poles) {
-      std::size_t best = 0;
-      double distance = HUGE_VAL;
-      for (std::size_t i = 0; i < plugin.poles.size(); ++i)
-        if (!used[i] && std::abs(plugin.poles[i].eigenvalue_1_s - d.eigenvalue_1_s) < distance) {
-          distance = std::abs(plugin.poles[i].eigenvalue_1_s - d.eigenvalue_1_s);
-          best = i;
-        }
-      used[best] = true;
-      const double relative = distance / std::abs(d.eigenvalue_1_s);
-      largest = std::max(largest, relative);
-      EXPECT_LT(relative, 1e-6) << d.natural_frequency_Hz << " Hz, zeta " << d.damping_ratio;
-      EXPECT_EQ(plugin.poles[best].stable, d.stable);
-      unstable += plugin.poles[best].stable ? 0 : 1;
+    const std::vector<direct::PolePair> pairs = direct::matchPoles(direct, plugin);
+    ASSERT_EQ(pairs.size(), direct.poles.size());
+    for (const direct::PolePair& pair : pairs) {
+      const direct::ClosedLoopPole& d = direct.poles[pair.reference];
+      largest = std::max(largest, pair.relative_difference);
+      EXPECT_LT(pair.relative_difference, 1e-6) << d.natural_frequency_Hz << " Hz, zeta " << d.damping_ratio;
+      EXPECT_EQ(plugin.poles[pair.other].stable, d.stable);
+      unstable += plugin.poles[pair.other].stable ? 0 : 1;
     }
     EXPECT_EQ(unstable, 0);  // the shipped tuning holds the rotor
     std::printf("%zu poles at %.0f rpm, largest relative difference %.2e\n", plugin.poles.size(),

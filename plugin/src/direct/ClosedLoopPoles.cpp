@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
+#include <vector>
 
 #include "rotordrop/direct/BalancedEigenvalues.h"
+#include "rotordrop/direct/DirectFormulation.h"
 #include "rotordrop/direct/LevitatedLinearisation.h"
 
 namespace rotordrop::direct {
@@ -22,6 +25,45 @@ ClosedLoopPoles closedLoopPoles(const ModelDescription& model, double speed_rad_
   // unbalanced the QR iteration alone moved the compressor's poles by 1e-5
   // of |lambda| (BalancedEigenvalues.h).
   return closedLoopPolesOf(balancedEigenvalues(linearisation.state_matrix), speed_rad_s);
+}
+
+ClosedLoopPoles closedLoopPolesWithSpinsHeld(const ModelDescription& model, double speed_rad_s) {
+  ModelDescription frictionless = model;
+  for (auto& contact : frictionless.ring_contacts) contact.friction_law = FrictionLaw::None;
+  const LevitatedLinearisation linearisation =
+      linearisedLevitatedMachine(frictionless, speed_rad_s);
+  const DirectFormulation formulation(frictionless);
+  std::vector<bool> held(formulation.stateSize(), false);
+  for (int k = 0; k < formulation.bodyCount(); ++k) {
+    held[formulation.positionOffset(k) + 2] = true;
+    held[formulation.velocityOffset(k) + 2] = true;
+  }
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < formulation.stateSize(); ++i)
+    if (!held[i]) kept.push_back(i);
+  Eigen::MatrixXd reduced(kept.size(), kept.size());
+  for (std::size_t r = 0; r < kept.size(); ++r)
+    for (std::size_t c = 0; c < kept.size(); ++c)
+      reduced(r, c) = linearisation.state_matrix(kept[r], kept[c]);
+  return closedLoopPolesOf(balancedEigenvalues(reduced), speed_rad_s);
+}
+
+std::vector<PolePair> matchPoles(const ClosedLoopPoles& reference, const ClosedLoopPoles& other) {
+  std::vector<PolePair> pairs;
+  std::vector<bool> taken(other.poles.size(), false);
+  for (std::size_t r = 0; r < reference.poles.size() && pairs.size() < other.poles.size(); ++r) {
+    const std::complex<double> lambda = reference.poles[r].eigenvalue_1_s;
+    std::size_t nearest = 0;
+    double distance = HUGE_VAL;
+    for (std::size_t o = 0; o < other.poles.size(); ++o)
+      if (!taken[o] && std::abs(other.poles[o].eigenvalue_1_s - lambda) < distance) {
+        distance = std::abs(other.poles[o].eigenvalue_1_s - lambda);
+        nearest = o;
+      }
+    taken[nearest] = true;
+    pairs.push_back({r, nearest, distance / std::abs(lambda)});
+  }
+  return pairs;
 }
 
 ClosedLoopPoles closedLoopPolesOf(const Eigen::VectorXcd& eigenvalues, double speed_rad_s) {

@@ -62,6 +62,28 @@ struct ClosedLoopPoles {
 /// (The linearisation is LevitatedLinearisation.h's.)
 ClosedLoopPoles closedLoopPoles(const ModelDescription& model, double speed_rad_s);
 
+/// The same closed loop with every body's spin angle and rate held and the
+/// contacts frictionless (no friction states): the state set the Simbody
+/// plugin's linearisation takes (SimbodyClosedLoopModel), so that the two
+/// engines' poles correspond one to one (`rotordrop modes --engine both`).
+/// It lacks the torsion modes and the neutral spin eigenvalues.
+ClosedLoopPoles closedLoopPolesWithSpinsHeld(const ModelDescription& model, double speed_rad_s);
+
+/// One pole of a reference set and the pole of another set it is paired
+/// with, and |lambda_other - lambda_reference| / |lambda_reference|.
+struct PolePair {
+  std::size_t reference = 0;
+  std::size_t other = 0;
+  double relative_difference = 0;
+};
+
+/// Pairs each pole of `reference`, in its order, with the nearest pole of
+/// `other` not yet taken (the two engines' poles of one machine, whose
+/// differences are far below the poles' spacing; the x and y axes' double
+/// poles pair either way round). Pairs min(sizes) poles; a pole left over on
+/// either side means the sets differ.
+std::vector<PolePair> matchPoles(const ClosedLoopPoles& reference, const ClosedLoopPoles& other);
+
 /// The poles of a linearised machine from the eigenvalues of its A (all of
 /// them, n = the state count): the neutral ones counted, the rest listed as
 /// above. What closedLoopPoles does after the linearisation, for whoever
