@@ -298,7 +298,8 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
     out << "  plot ";
     if (contact)
       out << "sample [a=0:2*pi:pi/90] '+' using (" << c_um << "*cos(a)):(" << c_um
-          << "*sin(a)) with lines lw 2 lc rgb \"#c03030\" title \"clearance\", \\\n       ";
+          << "*sin(a)) with lines lw 2 lc rgb \"#c03030\" title \""
+          << (race >= 0 ? "clearance about the housing centre" : "clearance") << "\", \\\n       ";
     if (race >= 0)
       out << "data using (($1 >= t_drop) ? $" << race_horizontal(race) << " : NaN):"
           << race_vertical(race) << " with lines lc rgb \"#a0a0a0\" title "

@@ -216,8 +216,15 @@ OrbitAxes orbitAxes(double gravity_x_m_s2, double gravity_y_m_s2) {
 double niceStep(double extent) {
   const double raw = extent / 2;
   const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double factor : {1.0, 2.0, 5.0})
-    if (factor * decade >= raw) return factor * decade;
+  // The smallest round step of at least half the extent, unless it exceeds
+  // the whole extent (5 x 100 on an extent of 427 would leave the panel one
+  // tic, at 0): then the round step below it.
+  double below = decade;
+  for (const double factor : {1.0, 2.0, 5.0, 10.0}) {
+    const double step = factor * decade;
+    if (step >= raw) return step <= extent ? step : below;
+    below = step;
+  }
   return 10 * decade;
 }
 

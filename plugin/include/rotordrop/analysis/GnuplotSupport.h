@@ -90,8 +90,10 @@ struct OrbitAxes {
 };
 OrbitAxes orbitAxes(double gravity_x_m_s2, double gravity_y_m_s2);
 
-/// A round tic spacing giving about two tics on each side of zero on an axis
-/// from -extent to extent, so that small square panels do not crowd their labels.
+/// A round tic spacing (1, 2 or 5 times a power of ten) giving one or two
+/// tics on each side of zero on an axis from -extent to extent (never more
+/// than the extent, never less than a fifth of it), so that small square
+/// panels do not crowd their labels.
 double niceStep(double extent);
 
 }  // namespace rotordrop
