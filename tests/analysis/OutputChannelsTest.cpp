@@ -226,6 +226,39 @@ TEST(OutputChannelsSummary, SummaryJsonListsEachPeakAndNoneWithoutChannels) {
   EXPECT_TRUE(without.at("channel_peaks").empty());
 }
 
+TEST(OutputChannelsFigure, TheDropFigureDrawsAHousingStopsForceBesideTheSupportLoads) {
+  const auto model = syntheticModel();
+  Trajectory trajectory = withChannels(model);
+  trajectory.channels.push_back({"support3", "stop_force", "N"});
+  for (std::size_t i = 0; i < trajectory.samples.size(); ++i)
+    trajectory.samples[i].channels.push_back(250.0 * static_cast<double>(i));
+  std::ostringstream summary;
+  writeRunSummaryJson(summary, model, trajectory, computeDropMetrics(model, trajectory));
+  const std::string path = std::string(ROTORDROP_BINARY_DIR) + "/output_channels_stop_figure.json";
+  { std::ofstream(path) << summary.str(); }
+  const auto info = readResultsInfo(path);
+  std::remove(path.c_str());
+
+  std::ostringstream data;
+  writeFigureData(data, info, trajectory);
+  std::istringstream lines(data.str());
+  std::string comment, header, row;
+  std::getline(lines, comment);
+  std::getline(lines, header);
+  for (int i = 0; i <= 2; ++i) std::getline(lines, row);  // sample 2
+  // After the two supports' |F|, the stop's force in kN.
+  EXPECT_NE(header.find("24 support3.load [kN], 25 support3 stop.load [kN]"), std::string::npos) << header;
+  std::istringstream values(row);
+  std::vector<double> columns;
+  for (double v; values >> v;) columns.push_back(v);
+  ASSERT_EQ(columns.size(), 25u) << row;
+  EXPECT_DOUBLE_EQ(columns[24], 0.5);
+  std::ostringstream script;
+  writeFigureScript(script, info, trajectory, "drop_figure.dat");
+  EXPECT_NE(script.str().find("data using 1:25 with lines title 'support3 stop'"), std::string::npos)
+      << script.str();
+}
+
 TEST(OutputChannelsFigure, TheDropFigureDrawsEachSupportsLoadFromItsChannels) {
   const auto model = syntheticModel();
   const Trajectory trajectory = withChannels(model);
@@ -254,7 +287,8 @@ TEST(OutputChannelsFigure, TheDropFigureDrawsEachSupportsLoadFromItsChannels) {
   EXPECT_EQ(columns[23], 0.0);
   std::ostringstream script;
   writeFigureScript(script, info, trajectory, "drop_figure.dat");
-  EXPECT_NE(script.str().find("touchdown bearing load |F| (race supports, ball bearings)"), std::string::npos);
+  EXPECT_NE(script.str().find("touchdown bearing load |F| (race supports, ball bearings, housing stops)"),
+            std::string::npos);
   EXPECT_NE(script.str().find("data using 1:23 with lines title 'support1'"), std::string::npos)
       << script.str();
 

@@ -44,20 +44,30 @@ struct Columns {
   int supportLoad(std::size_t k) const { return contactForce(contacts) + static_cast<int>(k); }
 };
 
-// A race support whose load the trajectory reports, found by the channel
-// names "<support>.force_x" and "<support>.force_y" (an engine or file
-// without them has none to draw).
+// A load on the touchdown bearings the trajectory reports: a race support's
+// or ball bearing's force, found by the channel names "<support>.force_x"
+// and "<support>.force_y" (drawn as |F|), and a race support's housing stop,
+// "<support>.stop_force" (drawn as its magnitude). An engine or file without
+// them has none to draw.
 struct SupportLoad {
   std::string name;
-  std::size_t force_x, force_y;
+  std::size_t first;
+  int second = -1;  // the y component of a vector load; -1 for a scalar one
+  double magnitude(const std::vector<double>& channels) const {
+    return second < 0 ? std::abs(channels.at(first))
+                      : std::hypot(channels.at(first), channels.at(static_cast<std::size_t>(second)));
+  }
 };
 std::vector<SupportLoad> supportLoads(const ResultsInfo& info, const Trajectory& trajectory) {
   std::vector<SupportLoad> loads;
   for (const auto& name : info.race_support_names) {
     const int x = trajectory.channelIndex(name + ".force_x");
     const int y = trajectory.channelIndex(name + ".force_y");
-    if (x >= 0 && y >= 0)
-      loads.push_back({name, static_cast<std::size_t>(x), static_cast<std::size_t>(y)});
+    if (x >= 0 && y >= 0) loads.push_back({name, static_cast<std::size_t>(x), y});
+  }
+  for (const auto& name : info.race_support_names) {
+    const int stop = trajectory.channelIndex(name + ".stop_force");
+    if (stop >= 0) loads.push_back({name + " stop", static_cast<std::size_t>(stop)});
   }
   return loads;
 }
@@ -157,7 +167,7 @@ void writeFigureData(std::ostream& out, const ResultsInfo& info, const Trajector
     for (const auto& contact : sample.contacts)
       out << ' ' << contact.normal_force_N * 1e-3 << ' ' << contact.penetration_m * 1e6;
     for (const auto& load : loads)
-      out << ' ' << std::hypot(sample.channels.at(load.force_x), sample.channels.at(load.force_y)) * 1e-3;
+      out << ' ' << load.magnitude(sample.channels) * 1e-3;
     out << '\n';
   }
 }
@@ -364,7 +374,7 @@ void writeScript(std::ostream& out, const ResultsInfo& info, const std::string& 
   // The supports' own channels (force_x, force_y), as |F|.
   std::tie(origin, size) = place(1, spin_row, 1);
   out << origin << "  set size noratio " << size << '\n'
-      << "  set title \"touchdown bearing load |F| (race supports, ball bearings)\"\n  set ylabel \"|F| [kN]\"\n";
+      << "  set title \"touchdown bearing load |F| (race supports, ball bearings, housing stops)\"\n  set ylabel \"|F| [kN]\"\n";
   if (loads.empty()) {
     out << "  set label 1 \"no support load channels\" at graph 0.5, 0.5 center\n"
            "  plot [0:t_end] [0:1] NaN notitle\n  unset label 1\n";
