@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "FigureDataOf.h"
 #include "SyntheticDrop.h"
 #include "rotordrop/analysis/ChannelPeaks.h"
 #include "rotordrop/analysis/DropMetrics.h"
@@ -232,26 +233,13 @@ TEST(OutputChannelsFigure, TheDropFigureDrawsAHousingStopsForceBesideTheSupportL
   trajectory.channels.push_back({"support3", "stop_force", "N"});
   for (std::size_t i = 0; i < trajectory.samples.size(); ++i)
     trajectory.samples[i].channels.push_back(250.0 * static_cast<double>(i));
-  std::ostringstream summary;
-  writeRunSummaryJson(summary, model, trajectory, computeDropMetrics(model, trajectory));
-  const std::string path = std::string(ROTORDROP_BINARY_DIR) + "/output_channels_stop_figure.json";
-  { std::ofstream(path) << summary.str(); }
-  const auto info = readResultsInfo(path);
-  std::remove(path.c_str());
-
-  std::ostringstream data;
-  writeFigureData(data, info, trajectory);
-  std::istringstream lines(data.str());
-  std::string comment, header, row;
-  std::getline(lines, comment);
-  std::getline(lines, header);
-  for (int i = 0; i <= 2; ++i) std::getline(lines, row);  // sample 2
-  // After the two supports' |F|, the stop's force in kN.
-  EXPECT_NE(header.find("24 support3.load [kN], 25 support3 stop.load [kN]"), std::string::npos) << header;
-  std::istringstream values(row);
-  std::vector<double> columns;
-  for (double v; values >> v;) columns.push_back(v);
-  ASSERT_EQ(columns.size(), 25u) << row;
+  const test::FigureData figure = test::figureDataOf(model, trajectory, "output_channels_stop_figure");
+  const ResultsInfo& info = figure.info;
+  // After the two supports' |F|, the stop's force in kN (sample 2).
+  EXPECT_NE(figure.header.find("24 support3.load [kN], 25 support3 stop.load [kN]"), std::string::npos)
+      << figure.header;
+  const std::vector<double>& columns = figure.rows.at(2);
+  ASSERT_EQ(columns.size(), 25u);
   EXPECT_DOUBLE_EQ(columns[24], 0.5);
   std::ostringstream script;
   writeFigureScript(script, info, trajectory, "drop_figure.dat");
@@ -262,27 +250,14 @@ TEST(OutputChannelsFigure, TheDropFigureDrawsAHousingStopsForceBesideTheSupportL
 TEST(OutputChannelsFigure, TheDropFigureDrawsEachSupportsLoadFromItsChannels) {
   const auto model = syntheticModel();
   const Trajectory trajectory = withChannels(model);
-  std::ostringstream summary;
-  writeRunSummaryJson(summary, model, trajectory, computeDropMetrics(model, trajectory));
-  const std::string path = std::string(ROTORDROP_BINARY_DIR) + "/output_channels_figure.json";
-  { std::ofstream(path) << summary.str(); }
-  const auto info = readResultsInfo(path);
-  std::remove(path.c_str());
+  const test::FigureData figure = test::figureDataOf(model, trajectory, "output_channels_figure");
+  const ResultsInfo& info = figure.info;
   EXPECT_EQ(info.race_support_names, (std::vector<std::string>{"support1", "support3"}));
-
-  std::ostringstream data;
-  writeFigureData(data, info, trajectory);
-  std::istringstream lines(data.str());
-  std::string comment, header, row;
-  std::getline(lines, comment);
-  std::getline(lines, header);
-  for (int i = 0; i <= 3; ++i) std::getline(lines, row);  // sample 3
-  // 22 columns as without channels, then |F| in kN of each support.
-  EXPECT_NE(header.find("23 support1.load [kN], 24 support3.load [kN]"), std::string::npos) << header;
-  std::istringstream values(row);
-  std::vector<double> columns;
-  for (double v; values >> v;) columns.push_back(v);
-  ASSERT_EQ(columns.size(), 24u) << row;
+  // 22 columns as without channels, then |F| in kN of each support (sample 3).
+  EXPECT_NE(figure.header.find("23 support1.load [kN], 24 support3.load [kN]"), std::string::npos)
+      << figure.header;
+  const std::vector<double>& columns = figure.rows.at(3);
+  ASSERT_EQ(columns.size(), 24u);
   EXPECT_NEAR(columns[22], 3 * std::sqrt(2.0), 1e-8);
   EXPECT_EQ(columns[23], 0.0);
   std::ostringstream script;

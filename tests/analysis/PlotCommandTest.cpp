@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/FigureDataOf.h"
 #include "analysis/SyntheticDrop.h"
 #include "rotordrop/analysis/GnuplotFigures.h"
 #include "rotordrop/analysis/RunSummary.h"
@@ -315,27 +316,14 @@ TEST(FigureData, ColumnsInPlotUnits) {
     sample.contacts[2].normal_force_N = 80e3;
     sample.contacts[2].penetration_m = 160e-6;
   });
-  std::ostringstream summary;
-  writeRunSummaryJson(summary, model, trajectory, computeDropMetrics(model, trajectory));
-  const std::string path = std::string(ROTORDROP_BINARY_DIR) + "/figure_data_test.json";
-  { std::ofstream(path) << summary.str(); }
-  const auto info = readResultsInfo(path);
-  std::remove(path.c_str());
-  std::ostringstream data;
-  writeFigureData(data, info, trajectory);
-  std::istringstream lines(data.str());
-  std::string header, comment, row;
-  std::getline(lines, comment);
-  std::getline(lines, header);
-  std::getline(lines, row);
+  const test::FigureData figure = test::figureDataOf(model, trajectory, "figure_data_test");
+  const std::string& header = figure.header;
   EXPECT_NE(header.find("2 M1.x [um], 3 M1.y [um], 4 M1.spin [rpm]"), std::string::npos) << header;
   EXPECT_NE(header.find("16 race3.spin [rpm]"), std::string::npos) << header;
   EXPECT_NE(header.find("21 aux3.normal_force [kN], 22 aux3.penetration [um]"), std::string::npos)
       << header;
-  std::istringstream values(row);
-  std::vector<double> columns;
-  for (double v; values >> v;) columns.push_back(v);
-  ASSERT_EQ(columns.size(), 22u) << row;
+  const std::vector<double>& columns = figure.rows.at(0);
+  ASSERT_EQ(columns.size(), 22u);
   EXPECT_DOUBLE_EQ(columns[0], 0.0);
   EXPECT_NEAR(columns[1], 100.0, 1e-9);
   EXPECT_NEAR(columns[2], -20.0, 1e-9);

@@ -22,18 +22,12 @@ inline void expectPoles(const direct::ClosedLoopPoles& computed,
     if (pole.imag() >= -1e-9 * std::abs(pole))
       for (int axis = 0; axis < 2; ++axis) expected.push_back(pole);
   ASSERT_EQ(computed.poles.size(), expected.size());
-  std::vector<bool> used(computed.poles.size(), false);
-  for (const auto& pole : expected) {
-    std::size_t best = 0;
-    double distance = HUGE_VAL;
-    for (std::size_t i = 0; i < computed.poles.size(); ++i)
-      if (!used[i] && std::abs(computed.poles[i].eigenvalue_1_s - pole) < distance) {
-        distance = std::abs(computed.poles[i].eigenvalue_1_s - pole);
-        best = i;
-      }
-    used[best] = true;
-    EXPECT_LT(distance, tolerance * std::abs(pole)) << "expected pole " << pole;
-    const auto& p = computed.poles[best];
+  direct::ClosedLoopPoles reference;
+  for (const auto& pole : expected) reference.poles.push_back({pole});
+  for (const direct::PolePair& pair : direct::matchPoles(reference, computed)) {
+    const std::complex<double> pole = expected[pair.reference];
+    EXPECT_LT(pair.relative_difference, tolerance) << "expected pole " << pole;
+    const auto& p = computed.poles[pair.other];
     EXPECT_NEAR(p.natural_frequency_Hz, std::abs(pole) / (2 * M_PI), tolerance * std::abs(pole));
     EXPECT_NEAR(p.damping_ratio, -pole.real() / std::abs(pole), tolerance);
     EXPECT_EQ(p.stable, pole.real() < 0) << pole;
