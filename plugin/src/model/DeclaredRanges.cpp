@@ -18,33 +18,27 @@ std::string shownValue(double value_si, QuantityKind kind) {
     text << value_si;
     return text.str();
   }
-  std::string shown = formatQuantity(value_si, kind);
-  return shown;
+  return formatQuantity(value_si, kind);
 }
 
 }  // namespace
 
 void requireDeclaredRanges(std::type_index owner, const void* description, const std::string& name) {
-  bool declared = false;
-  for (const ElementSchema& element : modelSchema()) {
-    for (const AttributeSchema& attribute : element.attributes) {
-      const AttributeBinding& binding = attribute.binding;
-      if (!binding.bound() || binding.owner != owner) continue;
-      declared = true;
-      if (!isNumericKind(attribute.kind)) continue;
-      const double value = binding.get_number(description);
-      const bool finite = std::isfinite(value);
-      if (finite && attribute.range.contains(value)) continue;
-      const std::string label = "<" + element.name + ">" + (name.empty() ? "" : " '" + name + "'");
-      const std::string what =
-          attribute.phrase.empty() ? quantityDimension(attribute.kind).phrase : attribute.phrase;
-      throw std::invalid_argument(
-          label + ": " + attribute.name + " is " + shownValue(value, attribute.kind) +
-          "; expected " + (finite ? attribute.range.text() : std::string("a finite number")) +
-          " (" + what + ")");
-    }
+  const std::vector<BoundAttribute>& attributes = boundAttributes(owner);
+  for (const auto& [element, attribute] : attributes) {
+    if (!isNumericKind(attribute->kind)) continue;
+    const double value = attribute->binding.get_number(description);
+    const bool finite = std::isfinite(value);
+    if (finite && attribute->range.contains(value)) continue;
+    const std::string label = "<" + element->name + ">" + (name.empty() ? "" : " '" + name + "'");
+    const std::string what =
+        attribute->phrase.empty() ? quantityDimension(attribute->kind).phrase : attribute->phrase;
+    throw std::invalid_argument(label + ": " + attribute->name + " is " +
+                                shownValue(value, attribute->kind) + "; expected " +
+                                (finite ? attribute->range.text() : std::string("a finite number")) +
+                                " (" + what + ")");
   }
-  if (!declared)
+  if (attributes.empty())
     throw std::logic_error("requireDeclaredRanges: the schema binds no attribute to this type");
 }
 

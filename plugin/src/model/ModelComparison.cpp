@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <stdexcept>
 #include <type_traits>
 #include <typeindex>
@@ -40,21 +39,6 @@ std::string shown(Enum value) {
   return keyword(value);
 }
 
-/// The attributes the schema binds to members of a description type, in
-/// table order: the members the comparison reads through their declarations.
-const std::vector<const AttributeSchema*>& boundAttributes(std::type_index owner) {
-  static const auto* const by_owner = [] {
-    auto* table = new std::map<std::type_index, std::vector<const AttributeSchema*>>();
-    for (const ElementSchema& element : modelSchema())
-      for (const AttributeSchema& attribute : element.attributes)
-        if (attribute.binding.bound()) (*table)[attribute.binding.owner].push_back(&attribute);
-    return table;
-  }();
-  static const std::vector<const AttributeSchema*> none;
-  const auto found = by_owner->find(owner);
-  return found == by_owner->end() ? none : found->second;
-}
-
 /// Walks two descriptions in step and remembers the first difference. Each
 /// item's compare function accounts for every member of its struct: bound()
 /// for the members the schema binds, field() or list() for the others,
@@ -74,7 +58,8 @@ class Comparison {
   /// binding under the attribute's name, as the file spells it.
   template <class Description>
   void bound(const Description& a, const Description& b) {
-    for (const AttributeSchema* attribute : boundAttributes(typeid(Description))) {
+    for (const BoundAttribute& bound_attribute : boundAttributes(typeid(Description))) {
+      const AttributeSchema* attribute = bound_attribute.attribute;
       ++members_seen_;
       if (!difference_.empty()) continue;
       const AttributeBinding& binding = attribute->binding;

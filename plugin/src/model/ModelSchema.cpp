@@ -931,6 +931,19 @@ const ElementSchema* findElementSchema(const std::string& element_name) {
   return nullptr;
 }
 
+const std::vector<BoundAttribute>& boundAttributes(std::type_index owner) {
+  static const auto* const by_owner = [] {
+    auto* table = new std::map<std::type_index, std::vector<BoundAttribute>>();
+    for (const ElementSchema& element : modelSchema())
+      for (const AttributeSchema& attribute : element.attributes)
+        if (attribute.binding.bound()) (*table)[attribute.binding.owner].push_back({&element, &attribute});
+    return table;
+  }();
+  static const std::vector<BoundAttribute> none;
+  const auto found = by_owner->find(owner);
+  return found == by_owner->end() ? none : found->second;
+}
+
 // ---------------------------------------------------------------------------
 // The XSD.
 

@@ -155,6 +155,17 @@ const std::vector<ElementSchema>& modelSchema();
 /// The schema of an element, or nullptr if the format has no such element.
 const ElementSchema* findElementSchema(const std::string& element_name);
 
+/// An attribute bound to a description member, with the element it belongs to.
+struct BoundAttribute {
+  const ElementSchema* element;
+  const AttributeSchema* attribute;
+};
+/// Every attribute the schema binds to members of descriptions of type
+/// `owner` (ModelDescription.h, RotorDescription.h), in table order; empty
+/// for a type it does not describe. What the comparison and the
+/// declared-range checks read a description through.
+const std::vector<BoundAttribute>& boundAttributes(std::type_index owner);
+
 /// The XML Schema (XSD 1.0) of the format, generated from modelSchema() and
 /// the unit table; models/rotordrop-model.xsd is this text. It checks the
 /// structure, names, choices and the written form of numbers and units, and
