@@ -216,8 +216,8 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
                              energy_channels.end());
   auto restartRecorder = [&]() {
     formulation.derivatives(t, y, dydt);
-    recorder.restart(formulation.sample(t, y), formulation.kineticEnergy(y),
-                     formulation.kineticEnergyRate(y, dydt));
+    const DirectFormulation::KineticEnergyAndPower kinetic = formulation.kineticEnergyAndPower(y, dydt);
+    recorder.restart(formulation.sample(t, y), kinetic.kinetic_J, kinetic.power_W);
   };
   // The step just taken, between its start and end (also for the energies
   // of the samples emitted inside it).
@@ -277,11 +277,13 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
       }
       if (progress && grid.reportsProgress(k)) progress(t_output, end);
     });
-    formulation.sampleInto(t_end, *y_end, step_end);
+    // The derivative at the step end first (the integrator's own, or the
+    // cut's): the sample and the energies then reuse what it evaluated.
     if (cut) formulation.derivatives(t_end, *y_end, cut_derivative);
-    recorder.step(step_end, formulation.kineticEnergy(*y_end),
-                  formulation.kineticEnergyRate(*y_end, cut ? cut_derivative : integrator.endDerivative()),
-                  interpolant);
+    const DirectFormulation::KineticEnergyAndPower kinetic = formulation.kineticEnergyAndPower(
+        *y_end, cut ? cut_derivative : integrator.endDerivative());
+    formulation.sampleInto(t_end, *y_end, step_end);
+    recorder.step(step_end, kinetic.kinetic_J, kinetic.power_W, interpolant);
   };
 
   try {

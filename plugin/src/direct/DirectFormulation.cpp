@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -140,6 +141,10 @@ DirectFormulation::DirectFormulation(const ModelDescription& model) {
     channels_.push_back({h.name, "tilt_x", "rad"});
     channels_.push_back({h.name, "tilt_y", "rad"});
   }
+  // Sized once, so that derivatives() records without allocating.
+  last_state_ = Eigen::VectorXd::Zero(state_size_);
+  last_sin_.assign(bodies_.size(), 0.0);
+  last_cos_.assign(bodies_.size(), 0.0);
 }
 
 int DirectFormulation::bodyIndex(const std::string& name) const {
@@ -162,6 +167,7 @@ bool DirectFormulation::failElement(const std::string& name) {
 
 bool DirectFormulation::failElement(const std::string& name, const FailureEvent& failure,
                                     const Eigen::VectorXd& y) {
+  last_state_valid_ = false;  // the last evaluation had the elements as they were
   bool found = false;
   for (auto& element : elements_)
     if (element->name() == name && element->canFail()) {
@@ -211,6 +217,7 @@ double DirectFormulation::controlLoopOutput(int i, const Eigen::VectorXd& y) con
 
 void DirectFormulation::setControlLoopInjection(int i, double value) {
   const auto [element, loop] = controlLoop(i);
+  last_state_valid_ = false;
   element->setControlLoopInjection(loop, value);
 }
 
@@ -263,6 +270,12 @@ ContactEvaluation DirectFormulation::evaluateContact(int j, const Eigen::VectorX
 
 void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
                                     Eigen::VectorXd& dydt) const {
+  // Valid again only once the whole evaluation is recorded (an element may throw).
+  last_state_valid_ = false;
+  // A byte copy (the sizes are equal since construction): under callgrind
+  // about two thirds of the instructions of Eigen's assignment, and this is
+  // paid at every evaluation.
+  std::memcpy(last_state_.data(), y.data(), sizeof(double) * static_cast<std::size_t>(state_size_));
   const Eigen::Index nq = 3 * body_count_;
   dydt.head(nq) = y.segment(nq, nq);  // q' = u
   generalized_force_.setZero();
@@ -297,6 +310,8 @@ void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
     if (b.eccentricity_m != 0) {
       const double phase = y[q + 2] + b.unbalance_phase_rad;
       const double e = b.eccentricity_m, sn = std::sin(phase), cs = std::cos(phase);
+      last_sin_[k] = sn;
+      last_cos_[k] = cs;
       const double w = y[u + 2];
       alpha = (qt + e * (qx * sn - qy * cs)) / b.inertia_kg_m2;
       ax += e * (alpha * sn + w * w * cs);
@@ -308,6 +323,17 @@ void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
   }
   if (node_count_ > 0) flexibleAccelerations(y, dydt);
   if (!housings_.empty()) housingDerivatives(y, dydt);
+  last_state_valid_ = true;
+}
+
+bool DirectFormulation::isLastEvaluatedState(const Eigen::VectorXd& y) const {
+  // Bits, not ==: -0.0 == 0.0, yet an evaluation may tell the two apart.
+  return last_state_valid_ && y.size() == last_state_.size() &&
+         std::memcmp(y.data(), last_state_.data(), sizeof(double) * static_cast<std::size_t>(y.size())) == 0;
+}
+
+bool DirectFormulation::recordsPhase(int k) const {
+  return k >= (reduced_ ? node_count_ : 0) && bodies_[k].eccentricity_m != 0;
 }
 
 TrajectorySample DirectFormulation::sample(double t, const Eigen::VectorXd& y) const {
@@ -327,7 +353,15 @@ void DirectFormulation::sampleInto(double t, const Eigen::VectorXd& y, Trajector
     b.y_m = y[positionOffset(k) + 1];
     b.spin_rad_s = y[velocityOffset(k) + 2];
   }
+  // At a step end the integrator has just evaluated the derivative there:
+  // each working contact's evaluation of it is the one this would repeat
+  // (a failed contact applied no force, so it was not evaluated).
+  const bool evaluated = isLastEvaluatedState(y);
   for (int j = 0; j < contactCount(); ++j) {
+    if (evaluated && !contacts_[j]->failed()) {
+      s.contacts[j] = contacts_[j]->lastSample();
+      continue;
+    }
     const ContactEvaluation e = evaluateContact(j, y);
     s.contacts[j] = {e.penetration_m, e.normal_force_N, e.friction_force_N, e.slip_velocity_m_s};
   }
@@ -373,24 +407,96 @@ EnergyBreakdown DirectFormulation::energy(const Eigen::VectorXd& y) const {
 }
 
 double DirectFormulation::kineticEnergy(const Eigen::VectorXd& y) const {
-  double kinetic_J = 0;
+  return kineticTerms(y, nullptr).kinetic_J;
+}
+
+double DirectFormulation::kineticEnergyRate(const Eigen::VectorXd& y,
+                                            const Eigen::VectorXd& dydt) const {
+  return kineticTerms(y, &dydt).power_W;
+}
+
+DirectFormulation::KineticEnergyAndPower DirectFormulation::kineticEnergyAndPower(
+    const Eigen::VectorXd& y, const Eigen::VectorXd& dydt) const {
+  return kineticTerms(y, &dydt);
+}
+
+DirectFormulation::KineticEnergyAndPower DirectFormulation::kineticTerms(
+    const Eigen::VectorXd& y, const Eigen::VectorXd* dydt) const {
+  // The energy sums: spins of the consistent nodes, rigid bodies, housings,
+  // nodes' lateral motion. The power (its rate, d/dt of 1/2 m |v_cg|^2 +
+  // 1/2 J w^2 with v_cg = v + e w (-sin th, cos th)) sums: spins of the
+  // consistent nodes, housings, nodes, rigid bodies. Each keeps that order
+  // (floating-point sums depend on it), so the housings' and nodes' power
+  // is summed before the shared body loop and their energy after it.
+  KineticEnergyAndPower out;
+  double& kinetic_J = out.kinetic_J;
+  double& power_W = out.power_W;
   // Consistent mass: the nodes' lateral motion is 1/2 v^T M v below, their
   // unbalance a force (no e^2 inertia), so only their spin counts here.
   const int first_rigid = consistent_mass_ ? node_count_ : 0;
-  for (int k = 0; k < first_rigid; ++k)
-    kinetic_J += 0.5 * bodies_[k].inertia_kg_m2 * y[velocityOffset(k) + 2] * y[velocityOffset(k) + 2];
+  for (int k = 0; k < first_rigid; ++k) {
+    const double w = y[velocityOffset(k) + 2];
+    kinetic_J += 0.5 * bodies_[k].inertia_kg_m2 * w * w;
+    if (dydt) power_W += bodies_[k].inertia_kg_m2 * w * (*dydt)[velocityOffset(k) + 2];
+  }
+  if (dydt) {
+    const Eigen::VectorXd& rate = *dydt;
+    for (int h = 0; h < housingCount(); ++h) {
+      const Eigen::Index u = housingRateOffset(h);
+      power_W += housings_[h].mass_kg * y.segment<2>(u).dot(rate.segment<2>(u)) +
+                 housings_[h].diametral_inertia_kg_m2 * y.segment<2>(u + 2).dot(rate.segment<2>(u + 2));
+    }
+    if (consistent_mass_) {
+      Eigen::VectorXd& rates = lateral_scratch_;
+      for (int k = 0; k < node_count_; ++k) {
+        rates.segment<2>(4 * k) = rate.segment<2>(velocityOffset(k));
+        rates.segment<2>(4 * k + 2) = rate.segment<2>(tiltRateOffset(k));
+      }
+      lateral_product_.noalias() = consistent_mass_matrix_ * rates;
+      const Eigen::VectorXd& accelerations = lateral_product_;
+      for (int k = 0; k < node_count_; ++k)
+        power_W += y.segment<2>(velocityOffset(k)).dot(accelerations.segment<2>(4 * k)) +
+                   y.segment<2>(tiltRateOffset(k)).dot(accelerations.segment<2>(4 * k + 2));
+    } else {
+      for (int k = 0; k < node_count_; ++k)
+        power_W += node_diametral_inertia_[k] *
+                   y.segment<2>(tiltRateOffset(k)).dot(rate.segment<2>(tiltRateOffset(k)));
+    }
+  }
+  const bool evaluated = isLastEvaluatedState(y);
   for (int k = first_rigid; k < body_count_; ++k) {
     const Body& b = bodies_[k];
     const Eigen::Index q = positionOffset(k), u = velocityOffset(k);
     const double th = y[q + 2] + b.unbalance_phase_rad, w = y[u + 2], e = b.eccentricity_m;
-    const double vcx = y[u] - e * w * std::sin(th), vcy = y[u + 1] + e * w * std::cos(th);
+    double sn, cs;
+    if (evaluated && recordsPhase(k)) {
+      sn = last_sin_[k];  // derivatives() took std::sin and std::cos of this very th
+      cs = last_cos_[k];
+    } else if (e == 0 && std::isfinite(th)) {
+      // No unbalance: every term below that sin or cos enters is e times a
+      // finite value, i.e. +-0 with either, and a sign of zero changes no
+      // sum here (x - (+-0) is x unless x is 0; the squares and the sums
+      // then are +0 either way), so neither need be computed.
+      sn = cs = 0;
+    } else {
+      sn = std::sin(th);
+      cs = std::cos(th);
+    }
+    const double vcx = y[u] - e * w * sn, vcy = y[u + 1] + e * w * cs;
     kinetic_J += 0.5 * b.mass_kg * (vcx * vcx + vcy * vcy) + 0.5 * b.inertia_kg_m2 * w * w;
+    if (dydt) {
+      const Eigen::VectorXd& rate = *dydt;
+      const double alpha = rate[u + 2];
+      const double acx = rate[u] - e * (alpha * sn + w * w * cs);
+      const double acy = rate[u + 1] + e * (alpha * cs - w * w * sn);
+      power_W += b.mass_kg * (vcx * acx + vcy * acy) + b.inertia_kg_m2 * w * alpha;
+    }
   }
   for (int h = 0; h < housingCount(); ++h)
     kinetic_J += 0.5 * housings_[h].mass_kg * y.segment<2>(housingRateOffset(h)).squaredNorm() +
                  0.5 * housings_[h].diametral_inertia_kg_m2 *
                      y.segment<2>(housingRateOffset(h) + 2).squaredNorm();
-  if (node_count_ == 0) return kinetic_J;
+  if (node_count_ == 0) return out;
   if (consistent_mass_) {
     for (int k = 0; k < node_count_; ++k) {
       lateral_scratch_.segment<2>(4 * k) = y.segment<2>(velocityOffset(k));
@@ -401,48 +507,7 @@ double DirectFormulation::kineticEnergy(const Eigen::VectorXd& y) const {
     for (int k = 0; k < node_count_; ++k)
       kinetic_J += 0.5 * node_diametral_inertia_[k] * y.segment<2>(tiltRateOffset(k)).squaredNorm();
   }
-  return kinetic_J;
-}
-
-double DirectFormulation::kineticEnergyRate(const Eigen::VectorXd& y,
-                                            const Eigen::VectorXd& dydt) const {
-  // d/dt of 1/2 m |v_cg|^2 + 1/2 J w^2 with v_cg = v + e w (-sin th, cos th).
-  double power_W = 0;
-  const int first_rigid = consistent_mass_ ? node_count_ : 0;
-  for (int k = 0; k < first_rigid; ++k)
-    power_W += bodies_[k].inertia_kg_m2 * y[velocityOffset(k) + 2] * dydt[velocityOffset(k) + 2];
-  for (int h = 0; h < housingCount(); ++h) {
-    const Eigen::Index u = housingRateOffset(h);
-    power_W += housings_[h].mass_kg * y.segment<2>(u).dot(dydt.segment<2>(u)) +
-               housings_[h].diametral_inertia_kg_m2 * y.segment<2>(u + 2).dot(dydt.segment<2>(u + 2));
-  }
-  if (consistent_mass_) {
-    Eigen::VectorXd& rates = lateral_scratch_;
-    for (int k = 0; k < node_count_; ++k) {
-      rates.segment<2>(4 * k) = dydt.segment<2>(velocityOffset(k));
-      rates.segment<2>(4 * k + 2) = dydt.segment<2>(tiltRateOffset(k));
-    }
-    lateral_product_.noalias() = consistent_mass_matrix_ * rates;
-    const Eigen::VectorXd& accelerations = lateral_product_;
-    for (int k = 0; k < node_count_; ++k)
-      power_W += y.segment<2>(velocityOffset(k)).dot(accelerations.segment<2>(4 * k)) +
-                 y.segment<2>(tiltRateOffset(k)).dot(accelerations.segment<2>(4 * k + 2));
-  } else {
-    for (int k = 0; k < node_count_; ++k)
-      power_W += node_diametral_inertia_[k] *
-                 y.segment<2>(tiltRateOffset(k)).dot(dydt.segment<2>(tiltRateOffset(k)));
-  }
-  for (int k = first_rigid; k < body_count_; ++k) {
-    const Body& b = bodies_[k];
-    const Eigen::Index q = positionOffset(k), u = velocityOffset(k);
-    const double th = y[q + 2] + b.unbalance_phase_rad, w = y[u + 2], e = b.eccentricity_m;
-    const double alpha = dydt[u + 2], sn = std::sin(th), cs = std::cos(th);
-    const double vcx = y[u] - e * w * sn, vcy = y[u + 1] + e * w * cs;
-    const double acx = dydt[u] - e * (alpha * sn + w * w * cs);
-    const double acy = dydt[u + 1] + e * (alpha * cs - w * w * sn);
-    power_W += b.mass_kg * (vcx * acx + vcy * acy) + b.inertia_kg_m2 * w * alpha;
-  }
-  return power_W;
+  return out;
 }
 
 Eigen::VectorXd DirectFormulation::stateScales() const {

@@ -132,6 +132,7 @@ ContactEvaluation RingContactElement::evaluate(const ElementStateView& state) co
 void RingContactElement::addForces(const ElementStateView& state,
                                    const ElementForceView& forces) const {
   const ContactEvaluation e = evaluate(state);
+  last_sample_ = {e.penetration_m, e.normal_force_N, e.friction_force_N, e.slip_velocity_m_s};
   if (stick_slip_) {
     forces.setRate(internalStateOffset(), e.bristle_rate_m_s);
     forces.setRate(internalStateOffset() + 1, e.sliding_rate_1_s);

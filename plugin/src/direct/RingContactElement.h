@@ -7,6 +7,7 @@
 #include "rotordrop/direct/ContactEvaluation.h"
 #include "rotordrop/direct/DirectElement.h"
 #include "rotordrop/model/ModelDescription.h"
+#include "rotordrop/trajectory/Trajectory.h"
 
 namespace rotordrop::direct {
 
@@ -20,6 +21,10 @@ class RingContactElement final : public DirectElement {
   /// The contact's kinematics and, unless failed, its forces and the rates
   /// of its internal states.
   ContactEvaluation evaluate(const ElementStateView& state) const;
+  /// The sampled part of what the last addForces() evaluated (evaluate() at
+  /// that call's state): only the caller knows whether that is the state it
+  /// asks about (DirectFormulation checks it bit for bit before it uses this).
+  const ContactSample& lastSample() const { return last_sample_; }
 
   const char* modelElement() const override { return "ring_contact"; }
   void addForces(const ElementStateView& state, const ElementForceView& forces) const override;
@@ -43,6 +48,10 @@ class RingContactElement final : public DirectElement {
   bool stick_slip_;
   double mu_s_, mu_d_, kt_, ct_, tau_s_, v_stribeck_;
   double rate_1_s_ = 0;
+  // Written by addForces (const: a record of the evaluation, not a state of
+  // the law), so that a step end's sample need not evaluate again. Only the
+  // four sampled values: a whole ContactEvaluation costs more to store.
+  mutable ContactSample last_sample_;
 };
 
 }  // namespace rotordrop::direct

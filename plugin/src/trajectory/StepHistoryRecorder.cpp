@@ -23,6 +23,18 @@ bool parabolicMaximum(const double t[3], const double v[3], double& t_peak, doub
   return std::isfinite(v_peak);
 }
 
+// Whether std::hypot(x, y) is certainly not above radius, told from the sum
+// of squares without calling it (the recorded maximum is always hypot's,
+// bit for bit; most steps set no new maximum). The squares and their sum
+// are within a few ulps of exact, hypot within one ulp, so a margin of 1e-9
+// relative covers every rounding; radii whose square could underflow or
+// overflow (or NaN) are left to hypot.
+bool certainlyWithin(double x, double y, double radius) {
+  const double squared_radius = radius * radius;
+  if (!(squared_radius > 1e-280 && squared_radius < 1e280)) return false;
+  return x * x + y * y < squared_radius * (1 - 1e-9);
+}
+
 }  // namespace
 
 bool StepHistoryRecorder::isTouching(const ContactSample& contact) {
@@ -100,6 +112,7 @@ void StepHistoryRecorder::observeExtremes(const TrajectorySample& sample) {
   }
   auto extend = [&](const std::vector<BodySample>& bodies, std::vector<BodyStepHistory>& out) {
     for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (certainlyWithin(bodies[b].x_m, bodies[b].y_m, out[b].max_radius_m)) continue;
       const double radius = std::hypot(bodies[b].x_m, bodies[b].y_m);
       if (radius > out[b].max_radius_m) {
         out[b].max_radius_m = radius;
@@ -157,9 +170,9 @@ std::vector<OutputChannel> StepHistoryRecorder::trackEnergies(
 void StepHistoryRecorder::appendEnergies(TrajectorySample& sample,
                                          const StepInterpolant& interpolant) const {
   if (power_channels_.empty()) return;
-  const double dt = started_ ? sample.time_s - previous_.time_s : 0.0;
+  const double dt = started_ ? sample.time_s - previous_time_s_ : 0.0;
   TrajectorySample middle;
-  if (dt > 0) middle = interpolant(previous_.time_s + 0.5 * dt);
+  if (dt > 0) middle = interpolant(previous_time_s_ + 0.5 * dt);
   for (std::size_t e = 0; e < power_channels_.size(); ++e) {
     double energy_J = started_ ? history_.channel_energies[e].energy_J : 0.0;
     const std::size_t i = power_channels_[e];
@@ -198,7 +211,7 @@ void StepHistoryRecorder::restart(const TrajectorySample& sample, double kinetic
     power_W_[e] = sample.channels.at(power_channels_[e]);
   observeExtremes(sample);
   observeChannels(sample, std::numeric_limits<double>::quiet_NaN());
-  previous_ = sample;
+  previous_time_s_ = sample.time_s;
   previous_kinetic_J_ = kinetic_J;
   previous_power_W_ = power_W;
   history_.energy.final_kinetic_J = kinetic_J;
@@ -210,12 +223,12 @@ void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, do
   if (end.contacts.size() != tracks_.size())
     throw std::invalid_argument("step history: sample has the wrong number of contacts");
   ++history_.steps;
-  const double dt = end.time_s - previous_.time_s;
+  const double dt = end.time_s - previous_time_s_;
   for (std::size_t c = 0; c < tracks_.size(); ++c) {
     const ContactSample& now = end.contacts[c];
     const bool touching = isTouching(now);
     if (touching != tracks_[c].in_contact) {
-      const double t_cross = locateCrossing(c, previous_.time_s, end.time_s, touching, interpolant);
+      const double t_cross = locateCrossing(c, previous_time_s_, end.time_s, touching, interpolant);
       if (touching)
         open(c, t_cross);
       else
@@ -228,7 +241,7 @@ void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, do
     tracks_[c].friction_power_W = friction_power_W;
   }
   if (!power_channels_.empty()) {
-    const TrajectorySample middle = interpolant(previous_.time_s + 0.5 * dt);
+    const TrajectorySample middle = interpolant(previous_time_s_ + 0.5 * dt);
     for (std::size_t e = 0; e < power_channels_.size(); ++e) {
       const std::size_t i = power_channels_[e];
       const double power_W = end.channels.at(i);
@@ -238,7 +251,7 @@ void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, do
     }
   }
   observeExtremes(end);
-  observeChannels(end, previous_.time_s);
+  observeChannels(end, previous_time_s_);
   EnergyBalance& energy = history_.energy;
   if (energy.available) {
     if (std::isfinite(power_W) && std::isfinite(kinetic_J)) {
@@ -249,7 +262,7 @@ void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, do
       energy.available = false;
     }
   }
-  previous_ = end;
+  previous_time_s_ = end.time_s;
   previous_kinetic_J_ = kinetic_J;
   previous_power_W_ = power_W;
 }

@@ -162,7 +162,9 @@ class DirectFormulation {
   /// Trajectory sample of state y at time t (positions, spins, contacts).
   TrajectorySample sample(double t, const Eigen::VectorXd& y) const;
   /// The same into an existing sample, reusing its storage (no allocation
-  /// once it has the model's sizes): for the per-step record.
+  /// once it has the model's sizes): for the per-step record. At the state
+  /// of the last derivatives() call (bit for bit, no failure since: an
+  /// integrator's step end) the contacts' evaluations of that call are used.
   void sampleInto(double t, const Eigen::VectorXd& y, TrajectorySample& out) const;
 
   /// Mechanical energy (the cross-coupled fluid-film part is reported as
@@ -175,6 +177,16 @@ class DirectFormulation {
   /// all applied forces, gravity included (work-energy theorem; the
   /// unbalance's inertial terms do no work).
   double kineticEnergyRate(const Eigen::VectorXd& y, const Eigen::VectorXd& dydt) const;
+  /// Both at once, bit for bit the values of the two calls above, in one pass
+  /// over the bodies that computes each unbalance phase's sin and cos once
+  /// (or takes them from derivatives() at the same state): for the per-step
+  /// energy record.
+  struct KineticEnergyAndPower {
+    double kinetic_J = 0;
+    double power_W = 0;
+  };
+  KineticEnergyAndPower kineticEnergyAndPower(const Eigen::VectorXd& y,
+                                              const Eigen::VectorXd& dydt) const;
 
   /// Absolute size of each state component (clearance-scaled lengths, a
   /// free-fall speed through the clearance, one radian, the initial spin),
@@ -243,6 +255,17 @@ class DirectFormulation {
     double mass_kg, diametral_inertia_kg_m2, position_m;
   };
   void addGeneralizedForce(int body, double fx, double fy, double torque) const;
+  /// Whether y is bit for bit the state of the last derivatives() call and
+  /// no failure or injection changed the elements since: then what that
+  /// call evaluated (the contacts' lastSample(), last_sin_ / last_cos_)
+  /// is what evaluating at y again would give.
+  bool isLastEvaluatedState(const Eigen::VectorXd& y) const;
+  /// Whether derivatives() computes body k's unbalance phase sin and cos in
+  /// its body loop (and so records them).
+  bool recordsPhase(int k) const;
+  /// kineticEnergy (dydt null) or kineticEnergyAndPower; one body loop, each
+  /// sum in the order of the original two passes so that both are unchanged.
+  KineticEnergyAndPower kineticTerms(const Eigen::VectorXd& y, const Eigen::VectorXd* dydt) const;
   void setUpFlexibleRotor(const ModelDescription& model);
   void setUpHousings();
   void housingDerivatives(const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const;
@@ -274,6 +297,13 @@ class DirectFormulation {
   // Generalized forces (Q_x, Q_y, Q_theta) per body, preallocated so that
   // derivatives() never allocates; mutable because it is scratch space.
   mutable Eigen::VectorXd generalized_force_;
+  // The last derivatives() call: a bit copy of its state, whether it ran to
+  // the end with the elements as they are now, and the sin and cos of each
+  // unbalance phase its body loop computed (recordsPhase). Mutable: a record
+  // of the evaluation, as the scratch above.
+  mutable Eigen::VectorXd last_state_;
+  mutable bool last_state_valid_ = false;
+  mutable std::vector<double> last_sin_, last_cos_;
 
   // Flexible rotor (node_count_ = 0: the paper's lumped form).
   int node_count_ = 0;

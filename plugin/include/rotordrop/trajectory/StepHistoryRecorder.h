@@ -91,7 +91,7 @@ class StepHistoryRecorder {
   std::vector<std::size_t> power_channels_;  // indices into the samples' channels
   std::vector<double> power_W_;              // their values at the last step end
   std::vector<double> channel_values_;       // every element channel at the last step end
-  TrajectorySample previous_;
+  double previous_time_s_ = 0;  // the last step end or restart (all a step needs of it)
   double previous_kinetic_J_ = 0, previous_power_W_ = 0;
   bool started_ = false;
 };
