@@ -27,16 +27,30 @@ int main() {
   MobilizedBody::Planar rotor(matter.updGround(), Transform(), disc, Transform());
   MobilizedBody::Planar race(matter.updGround(), Transform(), ring, Transform());
 
-  rotordrop::MagneticBearing amb(forces, rotor, Vec3(0), Vec3(0), 1e7, 2000);
-  rotordrop::RaceSupport support(forces, race, Vec3(0), {2e7, 500, 0, 0.0015, 0.05});
-  rotordrop::RingContact::Properties contact_properties;
-  contact_properties.shaft_radius_m = 0.05;
-  contact_properties.radial_clearance_m = 0.2e-3;
-  contact_properties.contact_stiffness = 3e8;
-  contact_properties.contact_damping_N_s_m = 2000;
-  contact_properties.static_friction = 0.3;
-  contact_properties.kinetic_friction = 0.15;
-  rotordrop::RingContact contact(forces, rotor, Vec3(0), race, Vec3(0), contact_properties);
+  // The elements take the model's description structs as their parameters,
+  // checked against the model format's ranges when they are built.
+  rotordrop::MagneticBearingDescription amb_parameters;
+  amb_parameters.name = "amb";
+  amb_parameters.stiffness_N_m = 1e7;
+  amb_parameters.damping_N_s_m = 2000;
+  rotordrop::MagneticBearing amb(forces, rotor, Vec3(0), Vec3(0), amb_parameters);
+  rotordrop::RaceSupportDescription support_parameters;
+  support_parameters.name = "support";
+  support_parameters.stiffness_N_m = 2e7;
+  support_parameters.damping_N_s_m = 500;
+  support_parameters.drag_coefficient = 0.0015;
+  support_parameters.drag_radius_m = 0.05;
+  rotordrop::RaceSupport support(forces, race, Vec3(0), support_parameters);
+  rotordrop::RingContactDescription contact_parameters;
+  contact_parameters.name = "contact";
+  contact_parameters.radial_clearance_m = 0.2e-3;
+  contact_parameters.contact_stiffness = 3e8;
+  contact_parameters.contact_damping_N_s_m = 2000;
+  contact_parameters.static_friction = 0.3;
+  contact_parameters.kinetic_friction = 0.15;
+  const double shaft_radius_m = 0.05;
+  rotordrop::RingContact contact(forces, rotor, Vec3(0), shaft_radius_m, race, Vec3(0),
+                                 contact_parameters);
   system.addEventHandler(new rotordrop::ElementFailureHandler(0.02, {amb}));
 
   State state = system.realizeTopology();

@@ -187,9 +187,12 @@ TEST(FlexibleRotorLinearization, RigidDiskWhirlFrequenciesFollowTheGyroscopicQua
   for (const double omega : {0.0, 300.0, 1000.0, 3000.0}) {
     Bench bench;
     RotorNodeBody node(bench.matter.updGround(), 0.5, nodeMass(m, Id, Ip), "disk");
+    MagneticBearingDescription spring;
+    spring.name = "spring";
+    spring.stiffness_N_m = k;
     for (const double offset : {-a, a})
       MagneticBearing(bench.forces, node.body(), Vec3(0, 0, offset), bench.matter.getGround(),
-                      Vec3(0, 0, 0.5 + offset), k, 0);
+                      Vec3(0, 0, 0.5 + offset), spring);
     State state = bench.system.realizeTopology();
     node.setU(state, RotorNodeBody::Spin, omega);
     std::vector<GeneralizedCoordinate> coordinates;
@@ -333,13 +336,13 @@ TEST(FlexibleRotorElements, ForceAtAnAxialOffsetFromTheNodeAppliesAMoment) {
   const double a = 0.12, clearance = 2e-4, kc = 1e8;
   Bench bench;
   RotorNodeBody node(bench.matter.updGround(), 0.3, nodeMass(5, 0.05, 0.08), "n");
-  RingContact::Properties p;
-  p.shaft_radius_m = 0.02;
+  RingContactDescription p;
+  p.name = "contact";
   p.radial_clearance_m = clearance;
   p.contact_stiffness = kc;
   p.friction_law = FrictionLaw::None;
-  const RingContact contact(bench.forces, node.body(), Vec3(0, 0, a), bench.matter.getGround(),
-                            Vec3(0, 0, 0.3 + a), p);
+  const RingContact contact(bench.forces, node.body(), Vec3(0, 0, a), 0.02,
+                            bench.matter.getGround(), Vec3(0, 0, 0.3 + a), p);
   State state = bench.system.realizeTopology();
   // Lateral x plus a tilt that moves the offset point further along +x, and
   // y tilt so that the contact normal is oblique.
@@ -373,8 +376,11 @@ TEST(FlexibleRotorElements, ForceAtAnAxialOffsetFromTheNodeAppliesAMoment) {
   Bench amb_bench;
   RotorNodeBody amb_node(amb_bench.matter.updGround(), 0.3, nodeMass(5, 0.05, 0.08), "n");
   const double k = 2e6;
+  MagneticBearingDescription amb_description;
+  amb_description.name = "amb";
+  amb_description.stiffness_N_m = k;
   const MagneticBearing amb(amb_bench.forces, amb_node.body(), Vec3(0, 0, -a),
-                            amb_bench.matter.getGround(), Vec3(0, 0, 0.3 - a), k, 0);
+                            amb_bench.matter.getGround(), Vec3(0, 0, 0.3 - a), amb_description);
   State amb_state = amb_bench.system.realizeTopology();
   amb_node.setQ(amb_state, RotorNodeBody::X, x);
   amb_node.setQ(amb_state, RotorNodeBody::Tilt2, theta_y);

@@ -49,7 +49,10 @@ struct Bench {
 
 TEST(ForceElementLaw, FluidFilmBearingAppliesAllEightCoefficients) {
   Bench bench(1);
-  const FluidFilmBearing::Coefficients c{1e6, 2e5, -3e5, 4e6, 10, 20, -30, 40};
+  FluidFilmBearingDescription c;
+  c.name = "film";
+  c.kxx_N_m = 1e6, c.kxy_N_m = 2e5, c.kyx_N_m = -3e5, c.kyy_N_m = 4e6;
+  c.cxx_N_s_m = 10, c.cxy_N_s_m = 20, c.cyx_N_s_m = -30, c.cyy_N_s_m = 40;
   FluidFilmBearing bearing(bench.forces, bench.bodies[0], Vec3(0), Vec3(0), c);
   const State state = bench.at({Vec3(0.3, 1e-5, -2e-5)}, {Vec3(50, 0.01, 0.02)});
   const double x = 1e-5, y = -2e-5, vx = 0.01, vy = 0.02;
@@ -62,7 +65,11 @@ TEST(ForceElementLaw, FluidFilmBearingAppliesAllEightCoefficients) {
 
 TEST(ForceElementLaw, MagneticBearingAppliesNothingOnceFailed) {
   Bench bench(1);
-  MagneticBearing amb(bench.forces, bench.bodies[0], Vec3(0), Vec3(0), 1.75e7, 1000);
+  MagneticBearingDescription d;
+  d.name = "amb";
+  d.stiffness_N_m = 1.75e7;
+  d.damping_N_s_m = 1000;
+  MagneticBearing amb(bench.forces, bench.bodies[0], Vec3(0), Vec3(0), d);
   State state = bench.at({Vec3(0, 2e-6, 1e-6)}, {Vec3(0, -0.001, 0)});
   EXPECT_NEAR(bench.load(amb, state, 0)[1], -1.75e7 * 2e-6 + 1000 * 0.001, 1e-9);
   EXPECT_NEAR(amb.calcPotentialEnergyContribution(state), 0.5 * 1.75e7 * 5e-12, 1e-15);
@@ -74,7 +81,12 @@ TEST(ForceElementLaw, MagneticBearingAppliesNothingOnceFailed) {
 
 TEST(ForceElementLaw, ShaftCouplingIsTheCurvatureSpringOfThePaperAndTorsionBetweenNeighbours) {
   Bench bench(3);
-  const ShaftCoupling::Properties p{114e6, 1646.9, 1e6, 15.56};
+  ShaftCouplingDescription p;
+  p.name = "shaft";
+  p.bending_stiffness_N_m = 114e6;
+  p.bending_damping_N_s_m = 1646.9;
+  p.torsional_stiffness_N_m_rad = 1e6;
+  p.torsional_damping_N_m_s_rad = 15.56;
   ShaftCoupling shaft(bench.forces, {bench.bodies[0], bench.bodies[1], bench.bodies[2]}, p);
   const State state = bench.at({Vec3(0.001, 1e-6, 0), Vec3(0.0, 3e-6, 1e-6), Vec3(-0.002, 2e-6, 0)},
                                {Vec3(2300, 0.01, 0), Vec3(2301, 0, 0), Vec3(2299, 0, -0.01)});
@@ -98,7 +110,10 @@ TEST(ForceElementLaw, ShaftCouplingIsTheCurvatureSpringOfThePaperAndTorsionBetwe
 
 TEST(ForceElementLaw, ShaftTwistDoesNotWrapAfterManyRevolutions) {
   Bench bench(2);
-  ShaftCoupling shaft(bench.forces, {bench.bodies[0], bench.bodies[1]}, {0, 0, 1e6, 0});
+  ShaftCouplingDescription p;
+  p.name = "shaft";
+  p.torsional_stiffness_N_m_rad = 1e6;
+  ShaftCoupling shaft(bench.forces, {bench.bodies[0], bench.bodies[1]}, p);
   const double turns = 2 * M_PI * 1000;
   const State state = bench.at({Vec3(turns + 0.001, 0, 0), Vec3(turns, 0, 0)}, {Vec3(0), Vec3(0)});
   EXPECT_NEAR(bench.load(shaft, state, 0)[0], -1e6 * 0.001, 1e-3);
@@ -106,7 +121,13 @@ TEST(ForceElementLaw, ShaftTwistDoesNotWrapAfterManyRevolutions) {
 
 TEST(ForceElementLaw, RaceSupportDragOpposesSpinWithTheSupportLoad) {
   Bench bench(1);
-  const RaceSupport::Properties p{1e7, 200, 1e-4, 0.0015, 0.06375};
+  RaceSupportDescription p;
+  p.name = "support";
+  p.stiffness_N_m = 1e7;
+  p.damping_N_s_m = 200;
+  p.torsional_damping_N_m_s_rad = 1e-4;
+  p.drag_coefficient = 0.0015;
+  p.drag_radius_m = 0.06375;
   RaceSupport support(bench.forces, bench.bodies[0], Vec3(0), p);
   const State state = bench.at({Vec3(0, 3e-6, -4e-6)}, {Vec3(100, 0, 0)});
   const Vec3 load = bench.load(support, state, 0);
@@ -119,9 +140,9 @@ TEST(ForceElementLaw, RaceSupportDragOpposesSpinWithTheSupportLoad) {
 class RingContactLaw : public ::testing::Test {
  protected:
   static constexpr double kRadius_m = 0.0635, kClearance_m = 0.25e-3;
-  RingContact::Properties properties(NormalForceLaw law) const {
-    RingContact::Properties p;
-    p.shaft_radius_m = kRadius_m;
+  RingContactDescription properties(NormalForceLaw law) const {
+    RingContactDescription p;
+    p.name = "contact";
     p.radial_clearance_m = kClearance_m;
     p.normal_law = law;
     p.contact_stiffness = law == NormalForceLaw::LinearSpringDamper ? 5e8 : 1e11;
@@ -136,8 +157,8 @@ class RingContactLaw : public ::testing::Test {
   RingContact::Report report(NormalForceLaw law, double delta_m, double rate_m_s,
                              double psi = 0.7) {
     Bench bench(1);
-    RingContact contact(bench.forces, bench.bodies[0], Vec3(0), bench.matter.getGround(), Vec3(0),
-                        properties(law));
+    RingContact contact(bench.forces, bench.bodies[0], Vec3(0), kRadius_m,
+                        bench.matter.getGround(), Vec3(0), properties(law));
     const double d = kClearance_m + delta_m;
     const State state =
         bench.at({Vec3(0, d * std::cos(psi), d * std::sin(psi))},
@@ -171,11 +192,12 @@ TEST_F(RingContactLaw, NoForceInTheGapAndNeverAPull) {
 
 TEST(ForceElementLaw, ContactEnergyNeedsOnlyPositions) {
   Bench bench(1);
-  RingContact::Properties p;
-  p.shaft_radius_m = 0.05;
+  RingContactDescription p;
+  p.name = "contact";
   p.radial_clearance_m = 1e-4;
   p.contact_stiffness = 5e8;
-  RingContact contact(bench.forces, bench.bodies[0], Vec3(0), bench.matter.getGround(), Vec3(0), p);
+  RingContact contact(bench.forces, bench.bodies[0], Vec3(0), 0.05, bench.matter.getGround(),
+                      Vec3(0), p);
   State state = bench.system.realizeTopology();
   bench.bodies[0].setQ(state, Vec3(0, 0, 1e-4 + 2e-6));
   bench.system.realize(state, Stage::Position);

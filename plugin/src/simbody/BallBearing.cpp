@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "AxialFrameKinematics.h"
+#include "ValidatedDescription.h"
+#include "rotordrop/model/HertzPointContact.h"
 #include "rotordrop/model/SpinSign.h"
 
 namespace rotordrop {
@@ -15,14 +17,16 @@ class BallBearingImplementation : public FailableForceImplementation {
  public:
   BallBearingImplementation(const GeneralForceSubsystem& forces, const MobilizedBody::Planar& race,
                             const MobilizedBody& housing, const Vec3& centre_in_housing,
-                            const BallBearing::Properties& p)
+                            const BallBearingDescription& d)
       : FailableForceImplementation(forces), race_(race), housing_(housing),
-        centre_in_housing_(centre_in_housing), properties_(p) {}
+        centre_in_housing_(centre_in_housing), d_(detail::validated(d)),
+        contact_constant_N_m1_5_(ballContactConstant_N_m1_5(d_)), cage_ratio_(cageSpinRatio(d_)) {}
   BallBearingImplementation(const GeneralForceSubsystem& forces, const MobilizedBody::Planar& race,
                             const MobilizedBody::Planar& outer_race,
-                            const BallBearing::Properties& p)
+                            const BallBearingDescription& d)
       : FailableForceImplementation(forces), race_(race), housing_(race.getMatterSubsystem().getGround()),
-        outer_race_(outer_race), has_outer_race_(true), properties_(p) {}
+        outer_race_(outer_race), has_outer_race_(true), d_(detail::validated(d)),
+        contact_constant_N_m1_5_(ballContactConstant_N_m1_5(d_)), cage_ratio_(cageSpinRatio(d_)) {}
 
   BallBearing::Load calcLoad(const State& state) const {
     if (isFailed(state)) return {};
@@ -55,9 +59,9 @@ class BallBearingImplementation : public FailableForceImplementation {
     const Vec2 r = detail::frameLateralPosition(state, race_, Vec3(0), frame);
     const double cage = cageAngle(state);
     Real energy = 0;
-    for (int j = 0; j < properties_.ball_count; ++j) {
+    for (int j = 0; j < d_.ball_count; ++j) {
       const double delta = ballDeflection(r, cage, j);
-      if (delta > 0) energy += 0.4 * properties_.contact_constant_N_m1_5 * std::pow(delta, 2.5);
+      if (delta > 0) energy += 0.4 * contact_constant_N_m1_5_ * std::pow(delta, 2.5);
     }
     return energy;
   }
@@ -79,16 +83,16 @@ class BallBearingImplementation : public FailableForceImplementation {
   // inner race's angle and 1 - r_cage of the outer race's.
   double cageAngle(const State& state) const {
     const double inner = race_.getOneQ(state, MobilizerQIndex(0));
-    if (!has_outer_race_) return properties_.cage_ratio * inner;
-    return properties_.cage_ratio * inner +
-           (1 - properties_.cage_ratio) * outer_race_.getOneQ(state, MobilizerQIndex(0));
+    if (!has_outer_race_) return cage_ratio_ * inner;
+    return cage_ratio_ * inner +
+           (1 - cage_ratio_) * outer_race_.getOneQ(state, MobilizerQIndex(0));
   }
   double ballAngle(double cage, int j) const {
-    return cage + 2 * Pi * j / properties_.ball_count;
+    return cage + 2 * Pi * j / d_.ball_count;
   }
   double ballDeflection(const Vec2& r, double cage, int j) const {
     const double psi = ballAngle(cage, j);
-    return r[0] * std::cos(psi) + r[1] * std::sin(psi) - 0.5 * properties_.radial_clearance_m;
+    return r[0] * std::cos(psi) + r[1] * std::sin(psi) - 0.5 * d_.radial_clearance_m;
   }
 
   // The law, shared by the force and the report.
@@ -96,14 +100,14 @@ class BallBearingImplementation : public FailableForceImplementation {
     const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
     const double cage = cageAngle(state);
     BallBearing::Load load;
-    for (int j = 0; j < properties_.ball_count; ++j) {
+    for (int j = 0; j < d_.ball_count; ++j) {
       const double delta = ballDeflection(motion.position, cage, j);
       if (!(delta > 0)) continue;
       const double psi = ballAngle(cage, j);
       const Vec2 direction(std::cos(psi), std::sin(psi));
       const double rate = ~motion.velocity * direction;
-      const double q = std::max(0.0, properties_.contact_constant_N_m1_5 * std::pow(delta, 1.5) +
-                                         properties_.ball_damping_N_s_m * rate);
+      const double q = std::max(0.0, contact_constant_N_m1_5_ * std::pow(delta, 1.5) +
+                                         d_.ball_damping_N_s_m * rate);
       if (q > 0) ++load.loaded_balls;
       load.max_ball_load_N = std::max(load.max_ball_load_N, q);
       load.force_N -= q * direction;
@@ -115,9 +119,9 @@ class BallBearingImplementation : public FailableForceImplementation {
     load.spin_rad_s = spin;
     const double regularized_sign =
         regularizedSpinSign(spin);
-    load.friction_torque_N_m = -properties_.viscous_friction_N_m_s_rad * spin -
-                               properties_.friction_coefficient * load.force_N.norm() *
-                                   0.5 * properties_.bore_diameter_m * regularized_sign;
+    load.friction_torque_N_m = -d_.viscous_friction_N_m_s_rad * spin -
+                               d_.friction_coefficient * load.force_N.norm() *
+                                   0.5 * d_.bore_diameter_m * regularized_sign;
     return load;
   }
 
@@ -126,21 +130,25 @@ class BallBearingImplementation : public FailableForceImplementation {
   Vec3 centre_in_housing_{0};
   MobilizedBody::Planar outer_race_;
   bool has_outer_race_ = false;
-  BallBearing::Properties properties_;
+  BallBearingDescription d_;
+  // Derived from d_ once: K of one ball between the races, and r_cage.
+  double contact_constant_N_m1_5_;
+  double cage_ratio_;
 };
 
 }  // namespace
 
 BallBearing::BallBearing(GeneralForceSubsystem& forces, const MobilizedBody::Planar& race,
                          const MobilizedBody& housing, const Vec3& centre_in_housing,
-                         const Properties& properties)
+                         const BallBearingDescription& description)
     : FailableForce(forces, new BallBearingImplementation(forces, race, housing,
-                                                          centre_in_housing, properties)) {}
+                                                          centre_in_housing, description)) {}
 
 BallBearing::BallBearing(GeneralForceSubsystem& forces, const MobilizedBody::Planar& race,
-                         const MobilizedBody::Planar& outer_race, const Properties& properties)
+                         const MobilizedBody::Planar& outer_race,
+                         const BallBearingDescription& description)
     : FailableForce(forces,
-                    new BallBearingImplementation(forces, race, outer_race, properties)) {}
+                    new BallBearingImplementation(forces, race, outer_race, description)) {}
 
 BallBearing::Load BallBearing::calcLoad(const State& state) const {
   return static_cast<const BallBearingImplementation&>(getImplementation()).calcLoad(state);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "AxialFrameKinematics.h"
+#include "ValidatedDescription.h"
 
 namespace rotordrop {
 
@@ -14,9 +15,9 @@ class HousingStopImplementation : public FailableForceImplementation {
  public:
   HousingStopImplementation(const GeneralForceSubsystem& forces, const MobilizedBody& race,
                             const MobilizedBody& housing, const Vec3& centre_in_housing,
-                            const HousingStop::Properties& p)
+                            const RaceSupportDescription& support)
       : FailableForceImplementation(forces), race_(race), housing_(housing),
-        centre_in_housing_(centre_in_housing), properties_(p) {}
+        centre_in_housing_(centre_in_housing), support_(detail::validated(support)) {}
 
   Vec2 calcForce(const State& state) const {
     if (isFailed(state)) return Vec2(0);
@@ -36,36 +37,36 @@ class HousingStopImplementation : public FailableForceImplementation {
 
   Real calcWorkingPotentialEnergy(const State& state) const override {
     const auto frame = detail::axialFramePosition(state, housing_, centre_in_housing_);
-    const double e =
-        detail::frameLateralPosition(state, race_, Vec3(0), frame).norm() - properties_.clearance_m;
-    return e > 0 ? 0.5 * properties_.stiffness_N_m * e * e : 0;
+    const double e = detail::frameLateralPosition(state, race_, Vec3(0), frame).norm() -
+                     support_.stop_clearance_m;
+    return e > 0 ? 0.5 * support_.stop_stiffness_N_m * e * e : 0;
   }
 
  private:
   Vec2 workingForce(const State& state, const detail::AxialFrame& frame) const {
     const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
     const double distance = motion.position.norm();
-    const double e = distance - properties_.clearance_m;
+    const double e = distance - support_.stop_clearance_m;
     if (!(e > 0)) return Vec2(0);
     const Vec2 normal = motion.position / distance;
     const double rate = ~motion.velocity * normal;
-    return -std::max(0.0, properties_.stiffness_N_m * e + properties_.damping_N_s_m * rate) *
+    return -std::max(0.0, support_.stop_stiffness_N_m * e + support_.stop_damping_N_s_m * rate) *
            normal;
   }
 
   MobilizedBody race_;
   MobilizedBody housing_;
   Vec3 centre_in_housing_;
-  HousingStop::Properties properties_;
+  RaceSupportDescription support_;  // the stop_* fields
 };
 
 }  // namespace
 
 HousingStop::HousingStop(GeneralForceSubsystem& forces, const MobilizedBody& race,
                          const MobilizedBody& housing, const Vec3& centre_in_housing,
-                         const Properties& properties)
+                         const RaceSupportDescription& support)
     : FailableForce(forces, new HousingStopImplementation(forces, race, housing,
-                                                          centre_in_housing, properties)) {}
+                                                          centre_in_housing, support)) {}
 
 Vec2 HousingStop::calcForce(const State& state) const {
   return static_cast<const HousingStopImplementation&>(getImplementation()).calcForce(state);

@@ -1,6 +1,7 @@
 #include "rotordrop/simbody/RaceSupport.h"
 
 #include "AxialFrameKinematics.h"
+#include "ValidatedDescription.h"
 #include "rotordrop/model/SpinSign.h"
 
 namespace rotordrop {
@@ -13,9 +14,9 @@ class RaceSupportImplementation : public FailableForceImplementation {
  public:
   RaceSupportImplementation(const GeneralForceSubsystem& forces, const MobilizedBody& race,
                             const MobilizedBody& housing, const Vec3& centre_in_housing,
-                            const RaceSupport::Properties& p)
+                            const RaceSupportDescription& d)
       : FailableForceImplementation(forces), race_(race), housing_(housing),
-        centre_in_housing_(centre_in_housing), properties_(p) {}
+        centre_in_housing_(centre_in_housing), d_(detail::validated(d)) {}
 
   RaceSupport::Load calcLoad(const State& state) const {
     if (isFailed(state)) return {};
@@ -43,7 +44,7 @@ class RaceSupportImplementation : public FailableForceImplementation {
   Real calcWorkingPotentialEnergy(const State& state) const override {
     const auto frame = detail::axialFramePosition(state, housing_, centre_in_housing_);
     const Vec2 r = detail::frameLateralPosition(state, race_, Vec3(0), frame);
-    return 0.5 * properties_.stiffness_N_m * r.normSqr();
+    return 0.5 * d_.stiffness_N_m * r.normSqr();
   }
 
  private:
@@ -55,36 +56,37 @@ class RaceSupportImplementation : public FailableForceImplementation {
   // The law, shared by the force and the report.
   WorkingLoad workingLoad(const State& state, const detail::AxialFrame& frame) const {
     const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
-    const Vec2 support = -properties_.stiffness_N_m * motion.position -
-                         properties_.damping_N_s_m * motion.velocity;
+    const Vec2 support = -d_.stiffness_N_m * motion.position -
+                         d_.damping_N_s_m * motion.velocity;
     const Vec3 axis = frame.axis();
     const double spin = ~(race_.getBodyAngularVelocity(state) - frame.angular_velocity) * axis;
     const double regularized_sign =
         regularizedSpinSign(spin);
-    const double torque = -properties_.torsional_damping_N_m_s_rad * spin -
-                          properties_.drag_coefficient * support.norm() *
-                              properties_.drag_radius_m * regularized_sign;
+    const double torque = -d_.torsional_damping_N_m_s_rad * spin -
+                          d_.drag_coefficient * support.norm() *
+                              d_.drag_radius_m * regularized_sign;
     return {support, torque, spin};
   }
 
   MobilizedBody race_;
   MobilizedBody housing_;
   Vec3 centre_in_housing_;
-  RaceSupport::Properties properties_;
+  RaceSupportDescription d_;
 };
 
 }  // namespace
 
 RaceSupport::RaceSupport(GeneralForceSubsystem& forces, const MobilizedBody& race,
-                         const Vec3& housing_centre_in_ground, const Properties& properties)
+                         const Vec3& housing_centre_in_ground,
+                         const RaceSupportDescription& description)
     : RaceSupport(forces, race, race.getMatterSubsystem().getGround(), housing_centre_in_ground,
-                  properties) {}
+                  description) {}
 
 RaceSupport::RaceSupport(GeneralForceSubsystem& forces, const MobilizedBody& race,
                          const MobilizedBody& housing, const Vec3& centre_in_housing,
-                         const Properties& properties)
+                         const RaceSupportDescription& description)
     : FailableForce(forces, new RaceSupportImplementation(forces, race, housing,
-                                                          centre_in_housing, properties)) {}
+                                                          centre_in_housing, description)) {}
 
 RaceSupport::Load RaceSupport::calcLoad(const State& state) const {
   return static_cast<const RaceSupportImplementation&>(getImplementation()).calcLoad(state);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "AxialFrameKinematics.h"
+#include "ValidatedDescription.h"
 
 namespace rotordrop {
 
@@ -15,10 +16,12 @@ namespace {
 class RingContactImplementation : public FailableForceImplementation {
  public:
   RingContactImplementation(const GeneralForceSubsystem& forces, const MobilizedBody& shaft,
-                            const Vec3& shaft_centre, const MobilizedBody& ring,
-                            const Vec3& ring_centre, const RingContact::Properties& p)
+                            const Vec3& shaft_centre, double shaft_radius_m,
+                            const MobilizedBody& ring, const Vec3& ring_centre,
+                            const RingContactDescription& d)
       : FailableForceImplementation(forces), shaft_(shaft), shaft_centre_(shaft_centre),
-        ring_(ring), ring_centre_(ring_centre), properties_(p) {}
+        shaft_radius_m_(shaft_radius_m), ring_(ring), ring_centre_(ring_centre),
+        d_(detail::validated(d)) {}
 
   struct Evaluation {
     RingContact::Report report;
@@ -34,7 +37,7 @@ class RingContactImplementation : public FailableForceImplementation {
   // would force tiny steps on a state that only sets the friction force
   // (measured: 30 % more force evaluations in a drop with micrometres), and
   // metres would leave it unresolved.
-  double anchorUnit_m() const { return properties_.radial_clearance_m; }
+  double anchorUnit_m() const { return d_.radial_clearance_m; }
 
   double anchorDeflection(const State& state) const {
     return state.getZ(subsystemIndex())[z_index_] * anchorUnit_m();
@@ -44,7 +47,7 @@ class RingContactImplementation : public FailableForceImplementation {
   }
 
   Evaluation evaluate(const State& state) const {
-    const auto& p = properties_;
+    const auto& p = d_;
     Evaluation e;
     auto& report = e.report;
     // Lateral quantities live in the plane perpendicular to the ring's axis
@@ -64,8 +67,8 @@ class RingContactImplementation : public FailableForceImplementation {
     const double delta = distance - p.radial_clearance_m;
     report.penetration_m = delta;
     report.penetration_rate_m_s = ~n * relative_velocity;
-    report.shaft_arm_m = p.shaft_radius_m - 0.5 * delta;
-    report.ring_arm_m = p.shaft_radius_m + p.radial_clearance_m + 0.5 * delta;
+    report.shaft_arm_m = shaft_radius_m_ - 0.5 * delta;
+    report.ring_arm_m = shaft_radius_m_ + p.radial_clearance_m + 0.5 * delta;
     report.slip_velocity_m_s = ~t * relative_velocity +
                                detail::spinRateAbout(state, shaft_, axis) * report.shaft_arm_m -
                                detail::spinRateAbout(state, ring_, axis) * report.ring_arm_m;
@@ -147,7 +150,7 @@ class RingContactImplementation : public FailableForceImplementation {
 
   // Energies need only positions (Stage::Position), unlike evaluate().
   Real calcWorkingPotentialEnergy(const State& state) const override {
-    const auto& p = properties_;
+    const auto& p = d_;
     Real energy = 0;
     const Vec3 offset = detail::perpendicular(
         shaft_.findStationLocationInGround(state, shaft_centre_) -
@@ -167,9 +170,10 @@ class RingContactImplementation : public FailableForceImplementation {
  private:
   MobilizedBody shaft_;
   Vec3 shaft_centre_;
+  double shaft_radius_m_;  // R, not a description field
   MobilizedBody ring_;
   Vec3 ring_centre_;
-  RingContact::Properties properties_;
+  RingContactDescription d_;
   mutable ZIndex z_index_;
 };
 
@@ -177,10 +181,12 @@ class RingContactImplementation : public FailableForceImplementation {
 }  // namespace
 
 RingContact::RingContact(GeneralForceSubsystem& forces, const MobilizedBody& shaft,
-                         const Vec3& shaft_centre_in_shaft, const MobilizedBody& ring,
-                         const Vec3& ring_centre_in_ring, const Properties& properties)
+                         const Vec3& shaft_centre_in_shaft, double shaft_radius_m,
+                         const MobilizedBody& ring, const Vec3& ring_centre_in_ring,
+                         const RingContactDescription& description)
     : FailableForce(forces, new RingContactImplementation(forces, shaft, shaft_centre_in_shaft,
-                                                          ring, ring_centre_in_ring, properties)) {}
+                                                          shaft_radius_m, ring, ring_centre_in_ring,
+                                                          description)) {}
 
 RingContact::Report RingContact::calcReport(const State& state) const {
   const auto& impl = static_cast<const RingContactImplementation&>(getImplementation());

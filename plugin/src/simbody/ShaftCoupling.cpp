@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "AxialFrameKinematics.h"
+#include "ValidatedDescription.h"
 
 namespace rotordrop {
 
@@ -14,15 +15,15 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
  public:
   ShaftCouplingImplementation(const GeneralForceSubsystem& forces,
                               std::vector<MobilizedBody> stations,
-                              const ShaftCoupling::Properties& properties)
+                              const ShaftCouplingDescription& description)
       : FailableForceImplementation(forces),
         stations_(std::move(stations)),
-        properties_(properties) {}
+        d_(detail::validated(description)) {}
 
  protected:
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
-    const double ks = properties_.bending_stiffness_N_m;
-    const double cs = properties_.bending_damping_N_s_m;
+    const double ks = d_.bending_stiffness_N_m;
+    const double cs = d_.bending_damping_N_s_m;
     for (std::size_t i = 0; i + 2 < stations_.size(); ++i) {
       const Vec2 curvature = position(state, i) - 2 * position(state, i + 1) + position(state, i + 2);
       const Vec2 curvature_rate = velocity(state, i) - 2 * velocity(state, i + 1) + velocity(state, i + 2);
@@ -33,8 +34,8 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
     }
     for (std::size_t i = 0; i + 1 < stations_.size(); ++i) {
       const double torque =
-          -properties_.torsional_stiffness_N_m_rad * twist(state, i) -
-          properties_.torsional_damping_N_m_s_rad *
+          -d_.torsional_stiffness_N_m_rad * twist(state, i) -
+          d_.torsional_damping_N_m_s_rad *
               (detail::spinRate(state, stations_[i]) - detail::spinRate(state, stations_[i + 1]));
       stations_[i].applyBodyTorque(state, Vec3(0, 0, torque), bodyForces);
       stations_[i + 1].applyBodyTorque(state, Vec3(0, 0, -torque), bodyForces);
@@ -45,10 +46,10 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
     Real energy = 0;
     for (std::size_t i = 0; i + 2 < stations_.size(); ++i) {
       const Vec2 curvature = position(state, i) - 2 * position(state, i + 1) + position(state, i + 2);
-      energy += 0.5 * properties_.bending_stiffness_N_m * curvature.normSqr();
+      energy += 0.5 * d_.bending_stiffness_N_m * curvature.normSqr();
     }
     for (std::size_t i = 0; i + 1 < stations_.size(); ++i)
-      energy += 0.5 * properties_.torsional_stiffness_N_m_rad * square(twist(state, i));
+      energy += 0.5 * d_.torsional_stiffness_N_m_rad * square(twist(state, i));
     return energy;
   }
 
@@ -72,15 +73,15 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
   }
 
   std::vector<MobilizedBody> stations_;
-  ShaftCoupling::Properties properties_;
+  ShaftCouplingDescription d_;
 };
 
 }  // namespace
 
 ShaftCoupling::ShaftCoupling(GeneralForceSubsystem& forces,
                              const std::vector<MobilizedBody>& stations,
-                             const Properties& properties)
-    : FailableForce(forces, new ShaftCouplingImplementation(forces, stations, properties)) {
+                             const ShaftCouplingDescription& description)
+    : FailableForce(forces, new ShaftCouplingImplementation(forces, stations, description)) {
   if (stations.size() < 2)
     throw std::invalid_argument("ShaftCoupling needs at least two stations");
 }

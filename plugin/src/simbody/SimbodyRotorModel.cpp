@@ -13,7 +13,6 @@
 #include "rotordrop/simbody/RaceSupport.h"
 #include "rotordrop/simbody/ShaftCoupling.h"
 #include "rotordrop/model/DeclaredRanges.h"
-#include "rotordrop/model/HertzPointContact.h"
 #include "rotordrop/trajectory/ModelOutputChannels.h"
 
 namespace rotordrop {
@@ -157,38 +156,30 @@ void SimbodyRotorModel::addElements() {
     return Vec3(0, 0, index < 0 ? 0.0 : stationPosition(index));
   };
   for (const auto& b : model_.fluid_film_bearings) {
-    const FluidFilmBearing::Coefficients coefficients{b.kxx_N_m,   b.kxy_N_m,   b.kyx_N_m,
-                                                      b.kyy_N_m,   b.cxx_N_s_m, b.cxy_N_s_m,
-                                                      b.cyx_N_s_m, b.cyy_N_s_m};
     if (b.housing.empty()) {
-      fluid_film_bearings_.push_back(FluidFilmBearing(forces_, stationBody(b.station), Vec3(0),
-                                                      stationCentre(b.station), coefficients));
+      fluid_film_bearings_.push_back(
+          FluidFilmBearing(forces_, stationBody(b.station), Vec3(0), stationCentre(b.station), b));
     } else {
       const auto [stator, centre] = statorOf(b.housing, stationCentre(b.station)[2]);
-      fluid_film_bearings_.push_back(FluidFilmBearing(forces_, stationBody(b.station), Vec3(0),
-                                                      *stator, centre, coefficients));
+      fluid_film_bearings_.push_back(
+          FluidFilmBearing(forces_, stationBody(b.station), Vec3(0), *stator, centre, b));
     }
     elements_.emplace(b.name, fluid_film_bearings_.back());
   }
   for (const auto& b : model_.magnetic_bearings) {
     if (b.housing.empty()) {
-      magnetic_bearings_.push_back(MagneticBearing(forces_, stationBody(b.station), Vec3(0),
-                                                   stationCentre(b.station), b.stiffness_N_m,
-                                                   b.damping_N_s_m));
+      magnetic_bearings_.push_back(
+          MagneticBearing(forces_, stationBody(b.station), Vec3(0), stationCentre(b.station), b));
     } else {
       const auto [stator, centre] = statorOf(b.housing, stationCentre(b.station)[2]);
-      magnetic_bearings_.push_back(MagneticBearing(forces_, stationBody(b.station), Vec3(0),
-                                                   *stator, centre, b.stiffness_N_m,
-                                                   b.damping_N_s_m));
+      magnetic_bearings_.push_back(
+          MagneticBearing(forces_, stationBody(b.station), Vec3(0), *stator, centre, b));
     }
     elements_.emplace(b.name, magnetic_bearings_.back());
   }
-  // A mount is the AMB's law (isotropic spring-damper) between a housing
-  // point and Ground.
   for (const auto& mount : model_.mounts) {
     const auto [housing, point] = statorOf(mount.housing, mount.position_m);
-    mounts_.push_back(MagneticBearing(forces_, *housing, point, Vec3(0, 0, mount.position_m),
-                                      mount.stiffness_N_m, mount.damping_N_s_m));
+    mounts_.push_back(HousingMount(forces_, *housing, point, mount));
     elements_.emplace(mount.name, mounts_.back());
   }
   for (const auto& b : model_.controlled_magnetic_bearings) {
@@ -203,24 +194,17 @@ void SimbodyRotorModel::addElements() {
   for (const auto& shaft : model_.shaft_couplings) {
     std::vector<MobilizedBody> chain;
     for (const auto& name : shaft.stations) chain.push_back(stationBody(name));
-    elements_.emplace(shaft.name,
-                      ShaftCoupling(forces_, chain,
-                                    {shaft.bending_stiffness_N_m, shaft.bending_damping_N_s_m,
-                                     shaft.torsional_stiffness_N_m_rad,
-                                     shaft.torsional_damping_N_m_s_rad}));
+    elements_.emplace(shaft.name, ShaftCoupling(forces_, chain, shaft));
   }
   for (const auto& support : model_.race_supports) {
     const int race = model_.raceIndex(support.race);
     if (race < 0) throw std::invalid_argument("unknown race '" + support.race + "'");
-    const RaceSupport::Properties properties{support.stiffness_N_m, support.damping_N_s_m,
-                                             support.torsional_damping_N_m_s_rad,
-                                             support.drag_coefficient, support.drag_radius_m};
     if (support.housing.empty()) {
       race_supports_.push_back(RaceSupport(forces_, races_[race],
-                                           Vec3(0, 0, model_.races[race].position_m), properties));
+                                           Vec3(0, 0, model_.races[race].position_m), support));
     } else {
       const auto [housing, centre] = statorOf(support.housing, model_.races[race].position_m);
-      race_supports_.push_back(RaceSupport(forces_, races_[race], *housing, centre, properties));
+      race_supports_.push_back(RaceSupport(forces_, races_[race], *housing, centre, support));
     }
     elements_.emplace(support.name, race_supports_.back());
   }
@@ -228,28 +212,18 @@ void SimbodyRotorModel::addElements() {
     if (!support.hasStop()) continue;
     const int race = model_.raceIndex(support.race);
     const auto [housing, centre] = statorOf(support.housing, model_.races[race].position_m);
-    housing_stops_.push_back(HousingStop(
-        forces_, races_[race], *housing, centre,
-        {support.stop_clearance_m, support.stop_stiffness_N_m, support.stop_damping_N_s_m}));
+    housing_stops_.push_back(HousingStop(forces_, races_[race], *housing, centre, support));
   }
   for (const auto& bearing : model_.ball_bearings) {
     const int race = model_.raceIndex(bearing.race);
     if (race < 0) throw std::invalid_argument("unknown race '" + bearing.race + "'");
-    const BallBearing::Properties properties{bearing.ball_count,
-                                             ballContactConstant_N_m1_5(bearing),
-                                             bearing.radial_clearance_m,
-                                             cageSpinRatio(bearing),
-                                             bearing.ball_damping_N_s_m,
-                                             bearing.friction_coefficient,
-                                             bearing.bore_diameter_m,
-                                             bearing.viscous_friction_N_m_s_rad};
     if (!bearing.outer_race.empty()) {
       const int outer = model_.raceIndex(bearing.outer_race);
       if (outer < 0) throw std::invalid_argument("unknown race '" + bearing.outer_race + "'");
-      ball_bearings_.push_back(BallBearing(forces_, races_[race], races_[outer], properties));
+      ball_bearings_.push_back(BallBearing(forces_, races_[race], races_[outer], bearing));
     } else {
       const auto [housing, centre] = statorOf(bearing.housing, model_.races[race].position_m);
-      ball_bearings_.push_back(BallBearing(forces_, races_[race], *housing, centre, properties));
+      ball_bearings_.push_back(BallBearing(forces_, races_[race], *housing, centre, bearing));
     }
     elements_.emplace(bearing.name, ball_bearings_.back());
   }
@@ -259,26 +233,14 @@ void SimbodyRotorModel::addElements() {
     if (!c.race.empty() && race < 0) throw std::invalid_argument("unknown race '" + c.race + "'");
     const auto fixed_ring = statorOf(c.housing, stationCentre(c.station)[2]);
     const MobilizedBody& ring = race < 0 ? *fixed_ring.first : races_[race];
-    RingContact::Properties p;
+    // The shaft radius is the station's, or on a flexible rotor the mesh
+    // node's where the station gives none.
     const int station = model_.stationIndex(c.station);
-    p.shaft_radius_m = model_.stations[station].shaft_radius_m;
-    if (model_.hasFlexibleRotor() && !(p.shaft_radius_m > 0))
-      p.shaft_radius_m = model_.rotor_meshes[0].nodes[station_nodes_[station]].outer_radius_m;
-    p.radial_clearance_m = c.radial_clearance_m;
-    p.normal_law = c.normal_law;
-    p.contact_stiffness = c.contact_stiffness;
-    p.hertz_exponent = c.hertz_exponent;
-    p.contact_damping_N_s_m = c.contact_damping_N_s_m;
-    p.hunt_crossley_damping_s_m = c.hunt_crossley_damping_s_m;
-    p.friction_law = c.friction_law;
-    p.static_friction = c.static_friction;
-    p.kinetic_friction = c.kinetic_friction;
-    p.stick_stiffness_N_m = c.stick_stiffness_N_m;
-    p.stick_damping_N_s_m = c.stick_damping_N_s_m;
-    p.slip_transition_time_s = c.slip_transition_time_s;
-    p.stribeck_velocity_m_s = c.stribeck_velocity_m_s;
+    double shaft_radius_m = model_.stations[station].shaft_radius_m;
+    if (model_.hasFlexibleRotor() && !(shaft_radius_m > 0))
+      shaft_radius_m = model_.rotor_meshes[0].nodes[station_nodes_[station]].outer_radius_m;
     const Vec3 ring_centre = race < 0 ? fixed_ring.second : Vec3(0);
-    contacts_.emplace_back(forces_, shaft, Vec3(0), ring, ring_centre, p);
+    contacts_.emplace_back(forces_, shaft, Vec3(0), shaft_radius_m, ring, ring_centre, c);
     elements_.emplace(c.name, contacts_.back());
   }
   for (const auto& drive : model_.drives) {

@@ -2,6 +2,7 @@
 // A ball-bearing touchdown bearing carrying an inner race in the housing.
 
 #include "rotordrop/simbody/SimbodyBuildFlavour.h"  // NDEBUG must match Simbody's
+#include "rotordrop/model/ModelDescription.h"
 #include "rotordrop/simbody/FailableForce.h"
 
 namespace rotordrop {
@@ -22,25 +23,22 @@ namespace rotordrop {
 /// tolerance ring), (x, y) and w are the inner race's motion relative to
 /// the outer race in Ground's x-y, the cage angle is r_cage theta_i +
 /// (1 - r_cage) theta_o, and the outer race receives -F and -T.
+///
+/// The parameters are the description's (BallBearingDescription, held to the
+/// schema's declared ranges at construction: std::invalid_argument
+/// otherwise): Z, P_d, c_ball, mu, d_bore and c_v as given, K from its
+/// geometry and materials (ballContactConstant_N_m1_5, HertzPointContact.h)
+/// and r_cage = (1 - D / d_m) / 2 (cageSpinRatio). Its race, outer race and
+/// housing names are resolved by the caller into the bodies given here.
 class BallBearing : public FailableForce {
  public:
-  struct Properties {
-    int ball_count = 0;
-    double contact_constant_N_m1_5 = 0;  // K of one ball between the races
-    double radial_clearance_m = 0;       // P_d (diametral)
-    double cage_ratio = 0;               // r_cage = (1 - D / d_m) / 2
-    double ball_damping_N_s_m = 0;
-    double friction_coefficient = 0;
-    double bore_diameter_m = 0;
-    double viscous_friction_N_m_s_rad = 0;
-  };
-
   BallBearing(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody::Planar& race,
               const SimTK::MobilizedBody& housing, const SimTK::Vec3& centre_in_housing,
-              const Properties& properties);
+              const BallBearingDescription& description);
   /// Between an inner and an outer race body (both Planar from Ground).
   BallBearing(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody::Planar& race,
-              const SimTK::MobilizedBody::Planar& outer_race, const Properties& properties);
+              const SimTK::MobilizedBody::Planar& outer_race,
+              const BallBearingDescription& description);
   BallBearing() = default;
 
   /// What the bearing applies to the race now (zero when failed): force in

@@ -2,6 +2,7 @@
 // Mounting of an auxiliary-bearing inner race in the housing.
 
 #include "rotordrop/simbody/SimbodyBuildFlavour.h"  // NDEBUG must match Simbody's
+#include "rotordrop/model/ModelDescription.h"
 #include "rotordrop/simbody/FailableForce.h"
 
 namespace rotordrop {
@@ -15,21 +16,19 @@ namespace rotordrop {
 /// measured in the housing's x-y (the plane perpendicular to its z axis), w is
 /// the race's angular velocity relative to the housing about that axis; the
 /// housing is Ground unless given, and receives the reactions.
+/// Kb, Cb, Cbt, mu_brg and R_drag are the description's
+/// (RaceSupportDescription, held to the schema's declared ranges at
+/// construction: std::invalid_argument otherwise); its race and housing
+/// names are resolved by the caller into the bodies given here. Its stop_*
+/// fields are the housing stop's (HousingStop.h), a separate element.
 class RaceSupport : public FailableForce {
  public:
-  struct Properties {
-    double stiffness_N_m = 0;
-    double damping_N_s_m = 0;
-    double torsional_damping_N_m_s_rad = 0;
-    double drag_coefficient = 0;
-    double drag_radius_m = 0;
-  };
-
   RaceSupport(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& race,
-              const SimTK::Vec3& housing_centre_in_ground, const Properties& properties);
+              const SimTK::Vec3& housing_centre_in_ground,
+              const RaceSupportDescription& description);
   RaceSupport(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& race,
               const SimTK::MobilizedBody& housing, const SimTK::Vec3& centre_in_housing,
-              const Properties& properties);
+              const RaceSupportDescription& description);
   RaceSupport() = default;
 
   /// What the support applies to the race now (zero when failed), the law

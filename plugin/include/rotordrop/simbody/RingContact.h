@@ -36,25 +36,15 @@ namespace rotordrop {
 /// The element owns two Z states (s in units of the clearance, so that the
 /// integrator's unit-scaled error control resolves it like a lateral position,
 /// and sigma). See docs/theory.md.
+///
+/// The laws, c and their coefficients are the description's
+/// (RingContactDescription, held to the schema's declared ranges at
+/// construction: std::invalid_argument otherwise); the shaft radius R is not
+/// a description field (the station's, or the flexible rotor's mesh node's)
+/// and is given with the bodies and points the caller resolves the
+/// description's names into.
 class RingContact : public FailableForce {
  public:
-  struct Properties {
-    double shaft_radius_m = 0;
-    double radial_clearance_m = 0;
-    NormalForceLaw normal_law = NormalForceLaw::LinearSpringDamper;
-    double contact_stiffness = 0;  // N/m for linear, N/m^n otherwise
-    double hertz_exponent = 1;
-    double contact_damping_N_s_m = 0;
-    double hunt_crossley_damping_s_m = 0;
-    FrictionLaw friction_law = FrictionLaw::ElasticStickSlip;
-    double static_friction = 0;
-    double kinetic_friction = 0;
-    double stick_stiffness_N_m = 1e8;
-    double stick_damping_N_s_m = 3e4;
-    double slip_transition_time_s = 1e-4;
-    double stribeck_velocity_m_s = 0.01;
-  };
-
   /// What the contact is doing in a state (all zero forces when failed).
   struct Report {
     double penetration_m = 0;
@@ -67,8 +57,9 @@ class RingContact : public FailableForce {
   };
 
   RingContact(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& shaft,
-              const SimTK::Vec3& shaft_centre_in_shaft, const SimTK::MobilizedBody& ring,
-              const SimTK::Vec3& ring_centre_in_ring, const Properties& properties);
+              const SimTK::Vec3& shaft_centre_in_shaft, double shaft_radius_m,
+              const SimTK::MobilizedBody& ring, const SimTK::Vec3& ring_centre_in_ring,
+              const RingContactDescription& description);
   RingContact() = default;
 
   Report calcReport(const SimTK::State& state) const;

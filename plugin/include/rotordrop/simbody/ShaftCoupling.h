@@ -4,6 +4,7 @@
 #include "rotordrop/simbody/SimbodyBuildFlavour.h"  // NDEBUG must match Simbody's
 #include <vector>
 
+#include "rotordrop/model/ModelDescription.h"
 #include "rotordrop/simbody/FailableForce.h"
 
 namespace rotordrop {
@@ -17,17 +18,15 @@ namespace rotordrop {
 /// about z (taken from the relative rotation, so it never wraps) gives
 ///   T_a = -Kst phi - Cst (w_a - w_b),  T_b = -T_a.
 /// PE = sum 1/2 Ks |k|^2 + sum 1/2 Kst phi^2.
+/// Ks, Cs, Kst and Cst are the description's (ShaftCouplingDescription, held
+/// to the schema's declared ranges at construction: std::invalid_argument
+/// otherwise); the caller resolves its station names into the chain of
+/// bodies given here, in the description's order.
 class ShaftCoupling : public FailableForce {
  public:
-  struct Properties {
-    double bending_stiffness_N_m = 0;
-    double bending_damping_N_s_m = 0;
-    double torsional_stiffness_N_m_rad = 0;
-    double torsional_damping_N_m_s_rad = 0;
-  };
   ShaftCoupling(SimTK::GeneralForceSubsystem& forces,
                 const std::vector<SimTK::MobilizedBody>& stations,
-                const Properties& properties);
+                const ShaftCouplingDescription& description);
   ShaftCoupling() = default;
 };
 

@@ -13,6 +13,7 @@
 #include "rotordrop/simbody/FailableForce.h"
 #include "rotordrop/simbody/FailureTrigger.h"
 #include "rotordrop/simbody/FluidFilmBearing.h"
+#include "rotordrop/simbody/HousingMount.h"
 #include "rotordrop/simbody/MagneticBearing.h"
 #include "rotordrop/simbody/ControlledMagneticBearing.h"
 #include "rotordrop/simbody/RaceSupport.h"
@@ -85,7 +86,7 @@ class SimbodyRotorModel {
   const std::vector<RotorNodeBody>& nodes() const { return nodes_; }
   /// The model's housings (ModelDescription::housings): RotorNodeBody chains
   /// whose spin is held at zero (Motion::Steady), so a casing translates and
-  /// tilts but does not turn; mounts are MagneticBearing-law springs to Ground.
+  /// tilts but does not turn, carried by HousingMounts to Ground.
   const std::vector<RotorNodeBody>& housings() const { return housings_; }
   const std::vector<TimoshenkoBeam>& beams() const { return beams_; }
   /// The body of the station with this model name (a Planar station or a node body).
@@ -147,7 +148,7 @@ class SimbodyRotorModel {
   std::vector<MagneticBearing> magnetic_bearings_;
   std::vector<FluidFilmBearing> fluid_film_bearings_;
   std::vector<RaceSupport> race_supports_;
-  std::vector<MagneticBearing> mounts_;  // a mount is the magnetic bearing's law
+  std::vector<HousingMount> mounts_;
   std::vector<ControlledMagneticBearing> controlled_magnetic_bearings_;
   std::vector<OutputChannel> channels_;
   std::vector<DriveTorque> drives_;
