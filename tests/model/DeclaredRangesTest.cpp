@@ -70,6 +70,36 @@ TEST(DeclaredRanges, TheWholeModelIsCheckedIncludingSettingsAndRotorParts) {
             std::string::npos);
 }
 
+// Attributes the reader converts by hand (derived defaults, whole numbers)
+// are still held to their ranges through their members.
+TEST(DeclaredRanges, AttributesTheReaderConvertsByHandAreCheckedToo) {
+  BallBearingDescription bearing;
+  bearing.name = "bb";
+  bearing.ball_diameter_m = 0.01;
+  bearing.pitch_diameter_m = 0.1;
+  EXPECT_NE(messageOf([&] { requireDeclaredRanges(bearing, bearing.name); })
+                .find("<ball_bearing> 'bb': balls is 0; expected " +
+                      findElementSchema("ball_bearing")->attribute("balls")->range.text()),
+            std::string::npos)
+      << messageOf([&] { requireDeclaredRanges(bearing, bearing.name); });
+  bearing.ball_count = 12;
+  EXPECT_NO_THROW(requireDeclaredRanges(bearing, bearing.name));
+
+  RingContactDescription contact;
+  contact.name = "touchdown";
+  contact.radial_clearance_m = 2e-4;
+  contact.contact_stiffness = 1e9;
+  contact.static_friction = 3;
+  EXPECT_NE(messageOf([&] { requireDeclaredRanges(contact, contact.name); })
+                .find("static_friction is 3; expected " +
+                      findElementSchema("ring_contact")->attribute("static_friction")->range.text()),
+            std::string::npos);
+  contact.static_friction = 0.3;
+  contact.hertz_exponent = 4;
+  EXPECT_NE(messageOf([&] { requireDeclaredRanges(contact, contact.name); }).find("exponent is 4"),
+            std::string::npos);
+}
+
 TEST(DeclaredRanges, ATypeTheSchemaDoesNotDescribeIsAProgrammingError) {
   const int not_a_description = 0;
   EXPECT_THROW(requireDeclaredRanges(not_a_description, ""), std::logic_error);

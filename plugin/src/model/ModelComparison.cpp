@@ -263,7 +263,6 @@ void compareItem(Comparison& c, const BallBearingDescription& a, const BallBeari
   c.field("race", a.race, b.race);
   c.field("housing", a.housing, b.housing);
   c.field("outer_race", a.outer_race, b.outer_race);
-  c.field("ball_count", a.ball_count, b.ball_count);
   c.field("bore_diameter_m", a.bore_diameter_m, b.bore_diameter_m);
   c.ignore("source_line");
 }
@@ -273,9 +272,6 @@ void compareItem(Comparison& c, const RingContactDescription& a, const RingConta
   c.field("station", a.station, b.station);
   c.field("race", a.race, b.race);
   c.field("housing", a.housing, b.housing);
-  c.field("hertz_exponent", a.hertz_exponent, b.hertz_exponent);
-  c.field("static_friction", a.static_friction, b.static_friction);
-  c.field("kinetic_friction", a.kinetic_friction, b.kinetic_friction);
   c.ignore("source_line");
 }
 

@@ -578,7 +578,7 @@ template <class Description>
 void convertBound(const ElementValues& values, Description& description) {
   for (const auto& attribute : values.raw().schema->attributes) {
     const AttributeBinding& binding = attribute.binding;
-    if (!binding.bound()) continue;
+    if (!binding.convertedFromBinding()) continue;
     if (binding.owner != std::type_index(typeid(Description)))
       throw std::logic_error("rotordrop reader: <" + values.raw().schema->name + "> attribute '" +
                              attribute.name + "' is bound to another description");

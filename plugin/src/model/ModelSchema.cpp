@@ -186,6 +186,32 @@ AttributeSchema bound(AttributeSchema attribute, double (Description::*member)[N
   return attribute;
 }
 
+/// A whole-number attribute bound to an int member (a ball count).
+template <class Description>
+AttributeSchema bound(AttributeSchema attribute, int Description::*member) {
+  attribute.binding.owner = typeid(Description);
+  attribute.binding.struct_default = [member] {
+    return formatQuantityValue(static_cast<double>(Description{}.*member));
+  };
+  attribute.binding.set_number = [member](void* d, double value) {
+    static_cast<Description*>(d)->*member = static_cast<int>(value);
+  };
+  attribute.binding.get_number = [member](const void* d) {
+    return static_cast<double>(static_cast<const Description*>(d)->*member);
+  };
+  return attribute;
+}
+
+/// A derived attribute the reader converts by hand (its default depends on
+/// other values), bound so that the comparison and the declared-range
+/// checks still read its member.
+template <class Description, class Member>
+AttributeSchema boundByHand(AttributeSchema attribute, Member Description::*member) {
+  attribute = bound(std::move(attribute), member);
+  attribute.binding.converted_by_hand = true;
+  return attribute;
+}
+
 template <class Description>
 AttributeSchema nameOf() {
   return bound(nameAttribute(), &Description::name);
@@ -566,21 +592,24 @@ std::vector<ElementSchema> buildSchema() {
               &RingContactDescription::contact_damping_N_s_m),
         bound(choice("law", keywords(kNormalForceLaws), "normal force law"),
               &RingContactDescription::normal_law, kNormalForceLaws),
-        ranged(derived("exponent", K::Dimensionless, "1 for linear, 1.5 otherwise",
-                       "n of Kc d^n; linear requires 1"),
-               kContactExponent, "a contact exponent"),
+        boundByHand(ranged(derived("exponent", K::Dimensionless, "1 for linear, 1.5 otherwise",
+                                   "n of Kc d^n; linear requires 1"),
+                           kContactExponent, "a contact exponent"),
+                    &RingContactDescription::hertz_exponent),
         bound(ranged(optional("hunt_crossley_damping", K::InverseVelocity, "0",
                               "alpha (law hunt-crossley only)"),
                      kNonNegative, "a Hunt-Crossley damping"),
               &RingContactDescription::hunt_crossley_damping_s_m),
         bound(choice("friction", keywords(kFrictionLaws), "tangential friction law"),
               &RingContactDescription::friction_law, kFrictionLaws),
-        ranged(derived("static_friction", K::Dimensionless, "required unless friction is none",
-                       "mu_s"),
-               kFrictionCoefficient, "a friction coefficient"),
-        ranged(derived("kinetic_friction", K::Dimensionless, "required unless friction is none",
-                       "mu_d, <= mu_s"),
-               kFrictionCoefficient, "a friction coefficient"),
+        boundByHand(ranged(derived("static_friction", K::Dimensionless,
+                                   "required unless friction is none", "mu_s"),
+                           kFrictionCoefficient, "a friction coefficient"),
+                    &RingContactDescription::static_friction),
+        boundByHand(ranged(derived("kinetic_friction", K::Dimensionless,
+                                   "required unless friction is none", "mu_d, <= mu_s"),
+                           kFrictionCoefficient, "a friction coefficient"),
+                    &RingContactDescription::kinetic_friction),
         // The bristle law divides by k_t and c_t, the sliding state by tau,
         // the Stribeck law by v_st.
         bound(ranged(optional("stick_stiffness", K::Stiffness, "1e8",
@@ -807,8 +836,9 @@ std::vector<ElementSchema> buildSchema() {
     schema.push_back(failing(
         {"ball_bearing", true, false,
          {nameOf<D>(), required("race", K::Reference, "the race it carries (its inner race)"),
-          ranged(required("balls", K::Dimensionless, "ball count Z (a whole number)"), ball_count,
-                 "a ball count"),
+          boundByHand(ranged(required("balls", K::Dimensionless, "ball count Z (a whole number)"),
+                             ball_count, "a ball count"),
+                      &D::ball_count),
           bound(ranged(required("ball_diameter", K::Length, "ball diameter D"), kPositive,
                        "a ball diameter"),
                 &D::ball_diameter_m),

@@ -96,7 +96,7 @@ class ElementWriter {
   ElementWriter& bound(const Description& description) {
     for (const auto& attribute : schema_->attributes) {
       const AttributeBinding& binding = attribute.binding;
-      if (!binding.bound()) continue;
+      if (!binding.convertedFromBinding()) continue;
       if (binding.owner != std::type_index(typeid(Description)))
         throw std::logic_error("model writer: <" + schema_->name + "> attribute '" + attribute.name +
                                "' is bound to another description");

@@ -88,8 +88,15 @@ struct AttributeBinding {
   /// which code that builds descriptions without XML gets, and which a test
   /// holds equal to the declared default.
   std::function<std::string()> struct_default;
+  /// The reader converts this attribute by hand and the writer writes it by
+  /// hand (its default depends on other values, or whether it is given
+  /// matters), but the member it fills is still this one: the comparison and
+  /// the declared-range checks (DeclaredRanges.h) read it through the binding.
+  bool converted_by_hand = false;
 
   bool bound() const { return owner != std::type_index(typeid(void)); }
+  /// Bound and converted and written from the binding.
+  bool convertedFromBinding() const { return bound() && !converted_by_hand; }
 };
 
 struct AttributeSchema {
