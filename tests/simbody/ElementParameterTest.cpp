@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/PlanarBench.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/simbody/BallBearing.h"
 #include "rotordrop/simbody/FluidFilmBearing.h"
@@ -28,16 +29,8 @@ using namespace SimTK;
 
 // Three bodies on planar mobilizers: a shaft station, a race, an outer race
 // (or a housing, or the next stations of a shaft).
-struct Bench {
-  MultibodySystem system;
-  SimbodyMatterSubsystem matter{system};
-  GeneralForceSubsystem forces{system};
-  std::vector<MobilizedBody::Planar> bodies;
-  Bench() {
-    for (int i = 0; i < 3; ++i)
-      bodies.emplace_back(matter.updGround(), Transform(),
-                          Body::Rigid(MassProperties(2, Vec3(0), Inertia(0.1))), Transform());
-  }
+struct Bench : test::PlanarBench {
+  Bench() : PlanarBench(3) {}
 };
 
 using Build = std::function<void(Bench&)>;
