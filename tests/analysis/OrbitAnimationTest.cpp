@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -40,12 +41,17 @@ ResultsInfo infoOf(const ModelDescription& model, const Trajectory& trajectory) 
   // The summary the run writes, read back as the command does.
   std::stringstream json;
   writeRunSummaryJson(json, model, trajectory, computeDropMetrics(model, trajectory));
-  const std::string path = ::testing::TempDir() + "orbit_animation_summary.json";
+  // One file per test: ctest runs the tests of this file in parallel
+  // processes, which must not read each other's half-written summary.
+  const std::string path = ::testing::TempDir() + "orbit_animation_summary_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".json";
   {
     std::ofstream out(path);
     out << json.str();
   }
-  return readResultsInfo(path);
+  ResultsInfo info = readResultsInfo(path);
+  std::remove(path.c_str());
+  return info;
 }
 
 std::vector<std::vector<double>> rows(const std::string& text) {
