@@ -89,21 +89,16 @@ class Comparison {
     ++members_seen_;  // the list is one member of the item that holds it
     requireEveryMemberCompared<T>(name, compare);
     if (!difference_.empty()) return;
-    const std::size_t enclosing_seen = members_seen_;
     if (a.size() != b.size()) {
       difference_ = prefix_ + name + ".size(): " + shown(a.size()) + " != " + shown(b.size());
       return;
     }
     for (std::size_t i = 0; i < a.size() && difference_.empty(); ++i) {
-      const std::string saved = prefix_;
-      prefix_ += name + "[" + std::to_string(i) + "]";
       const std::string item_label = label(a[i]);
-      if (!item_label.empty()) prefix_ += " (" + item_label + ")";
-      prefix_ += ".";
-      compare(*this, a[i], b[i]);
-      prefix_ = saved;
+      compareWithin(name + "[" + std::to_string(i) + "]" +
+                        (item_label.empty() ? "" : " (" + item_label + ")"),
+                    a[i], b[i], compare);
     }
-    members_seen_ = enclosing_seen;
   }
 
   /// One struct member compared as a whole, like one list item.
@@ -113,17 +108,25 @@ class Comparison {
     ++members_seen_;
     requireEveryMemberCompared<T>(name, compare);
     if (!difference_.empty()) return;
-    const std::size_t enclosing_seen = members_seen_;
-    const std::string saved = prefix_;
-    prefix_ += name + ".";
-    compare(*this, a, b);
-    prefix_ = saved;
-    members_seen_ = enclosing_seen;
+    compareWithin(name, a, b, compare);
   }
 
   const std::string& difference() const { return difference_; }
 
  private:
+  /// compare on two items under the path `path.`; their members are not the
+  /// enclosing item's, so its count is kept aside meanwhile.
+  template <class T>
+  void compareWithin(const std::string& path, const T& a, const T& b,
+                     const std::function<void(Comparison&, const T&, const T&)>& compare) {
+    const std::string enclosing_prefix = prefix_;
+    const std::size_t enclosing_seen = members_seen_;
+    prefix_ += path + ".";
+    compare(*this, a, b);
+    prefix_ = enclosing_prefix;
+    members_seen_ = enclosing_seen;
+  }
+
   /// Runs compare on two default items once per type and holds the members
   /// it accounted for to the struct's member count.
   template <class T>
