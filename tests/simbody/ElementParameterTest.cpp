@@ -125,6 +125,18 @@ TEST(ElementParameters, ShaftCouplingIsHeldToTheDeclaredRanges) {
   expectRefused(build, "shaft", "torsional_damping", "shaft");
 }
 
+// A coupling needs two stations to act between; one station is refused
+// before anything is added to the system.
+TEST(ElementParameters, ShaftCouplingOfOneStationAddsNothing) {
+  ShaftCouplingDescription shaft;
+  shaft.name = "shaft";
+  shaft.bending_stiffness_N_m = 114e6;
+  Bench bench;
+  const int before = bench.forces.getNumForces();
+  EXPECT_THROW(ShaftCoupling(bench.forces, {bench.bodies[0]}, shaft), std::invalid_argument);
+  EXPECT_EQ(bench.forces.getNumForces(), before);
+}
+
 TEST(ElementParameters, RaceSupportIsHeldToTheDeclaredRanges) {
   RaceSupportDescription support;
   support.name = "support1";

@@ -1,6 +1,7 @@
 #include "rotordrop/simbody/ShaftCoupling.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "AxialFrameKinematics.h"
 #include "ValidatedDescription.h"
@@ -11,13 +12,22 @@ using namespace SimTK;
 
 namespace {
 
+// Checked while the implementation is made, before it is handed to the force
+// subsystem, so that a refused coupling adds nothing to the system.
+std::vector<MobilizedBody> coupledStations(std::vector<MobilizedBody> stations) {
+  if (stations.size() < 2)
+    throw std::invalid_argument("ShaftCoupling needs at least two stations, got " +
+                                std::to_string(stations.size()));
+  return stations;
+}
+
 class ShaftCouplingImplementation : public FailableForceImplementation {
  public:
   ShaftCouplingImplementation(const GeneralForceSubsystem& forces,
                               std::vector<MobilizedBody> stations,
                               const ShaftCouplingDescription& description)
       : FailableForceImplementation(forces),
-        stations_(std::move(stations)),
+        stations_(coupledStations(std::move(stations))),
         d_(detail::validated(description)) {}
 
  protected:
@@ -81,9 +91,6 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
 ShaftCoupling::ShaftCoupling(GeneralForceSubsystem& forces,
                              const std::vector<MobilizedBody>& stations,
                              const ShaftCouplingDescription& description)
-    : FailableForce(forces, new ShaftCouplingImplementation(forces, stations, description)) {
-  if (stations.size() < 2)
-    throw std::invalid_argument("ShaftCoupling needs at least two stations");
-}
+    : FailableForce(forces, new ShaftCouplingImplementation(forces, stations, description)) {}
 
 }  // namespace rotordrop
