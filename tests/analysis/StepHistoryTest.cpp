@@ -53,6 +53,40 @@ TEST(StepHistory, LocatesOnsetsAndReleasesWithinTheTolerance) {
   }
 }
 
+// An engine may locate onsets and releases with the penetration alone
+// (ContactPenetrationProbe): the same episodes to the bit, without a whole
+// sample per bisection probe.
+TEST(StepHistory, APenetrationProbeLocatesTheSameEpisodesWithoutSamples) {
+  const SineContact contact;
+  const double step_s = 7e-4, end_s = 0.05;
+  const StepHistory from_samples = record(contact, step_s, end_s);
+  StepHistoryRecorder recorder(1, 0, 1);
+  recorder.restart(contact.at(0), 0.0, 0.0);
+  int samples_asked = 0, probes = 0;
+  for (double t = step_s; t <= end_s + 1e-12; t += step_s)
+    recorder.step(
+        contact.at(t), 0.5 * t * t, t,
+        [&](double at) {
+          ++samples_asked;
+          return contact.at(at);
+        },
+        [&](std::size_t c, double at) {
+          ++probes;
+          return contact.at(at).contacts.at(c).penetration_m;
+        });
+  const StepHistory from_probe = recorder.finish();
+  const auto& expected = from_samples.contacts[0].episodes;
+  const auto& located = from_probe.contacts[0].episodes;
+  ASSERT_EQ(located.size(), expected.size());
+  ASSERT_FALSE(located.empty());
+  for (std::size_t k = 0; k < located.size(); ++k) {
+    EXPECT_EQ(located[k].onset_s, expected[k].onset_s);
+    EXPECT_EQ(located[k].release_s, expected[k].release_s);
+  }
+  EXPECT_EQ(samples_asked, 0) << "the bisection asked for whole samples";
+  EXPECT_GT(probes, 10 * static_cast<int>(located.size()));
+}
+
 TEST(StepHistory, RefinesPeaksBetweenStepEnds) {
   const SineContact contact;
   const double peak_N = contact.stiffness_N_m * (contact.amplitude_m - contact.offset_m);

@@ -69,6 +69,35 @@ TEST(DropEvents, FirstContactComesAfterTheFreeFallTime) {
   }
 }
 
+// The step history locates onsets and releases with a contact's penetration
+// alone (RingContact::calcPenetration, from positions only): it must be the
+// report's penetration to the bit, in and out of contact, on a race that
+// moves.
+TEST(DropEvents, PenetrationFromPositionsIsTheReportsToTheBit) {
+  ModelDescription model = journalBearingLost();
+  SimbodyRotorModel rotor(model);
+  RungeKuttaMersonIntegrator integrator(rotor.system());
+  integrator.setAccuracy(1e-6);
+  TimeStepper stepper(rotor.system(), integrator);
+  stepper.initialize(rotor.makeInitialState());
+  int touching = 0, apart = 0;
+  for (double t = 0.1; t <= 0.125; t += 1e-4) {
+    stepper.stepTo(t);
+    for (const RingContact& contact : rotor.contacts()) {
+      const double reported_m = contact.calcReport(stepper.getState()).penetration_m;
+      // A state realized only to Position: the velocity stage is not needed
+      // (Debian's Simbody, built without NDEBUG, refuses stage violations).
+      State positions = stepper.getState();
+      positions.updY() = stepper.getState().getY();
+      rotor.system().realize(positions, Stage::Position);
+      ASSERT_EQ(contact.calcPenetration(positions), reported_m) << "at t = " << t;
+      (reported_m > 0 ? touching : apart) += 1;
+    }
+  }
+  EXPECT_GT(touching, 10) << "the drop must bring the shaft into its rings";
+  EXPECT_GT(apart, 10);
+}
+
 // The measured pitfall: Force::disable() on a force owning Z states leaves
 // their derivatives at the last value. A failed rotordrop contact must freeze
 // its anchor instead, and apply nothing.

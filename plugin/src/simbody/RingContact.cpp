@@ -46,6 +46,20 @@ class RingContactImplementation : public FailableForceImplementation {
     return state.getZ(subsystemIndex())[z_index_ + 1];
   }
 
+  // The shaft centre's offset from the ring centre, in the ring's lateral
+  // plane: one expression for the force and for the penetration alone, so
+  // that the two agree to the bit.
+  Vec3 lateralOffset(const State& state, const Vec3& axis, const Vec3& shaft_centre) const {
+    return detail::perpendicular(shaft_centre - ring_.findStationLocationInGround(state, ring_centre_),
+                                 axis);
+  }
+
+  double penetration(const State& state) const {
+    const Vec3 axis(ring_.getBodyRotation(state).z());
+    const Vec3 shaft_centre = shaft_.findStationLocationInGround(state, shaft_centre_);
+    return lateralOffset(state, axis, shaft_centre).norm() - d_.radial_clearance_m;
+  }
+
   Evaluation evaluate(const State& state) const {
     const auto& p = d_;
     Evaluation e;
@@ -57,8 +71,7 @@ class RingContactImplementation : public FailableForceImplementation {
     const Vec3 shaft_centre = shaft_.findStationLocationInGround(state, shaft_centre_);
     const Vec3 relative_velocity = shaft_.findStationVelocityInGround(state, shaft_centre_) -
                                    ring_.findStationVelocityInGround(state, ring_centre_);
-    const Vec3 offset = detail::perpendicular(
-        shaft_centre - ring_.findStationLocationInGround(state, ring_centre_), axis);
+    const Vec3 offset = lateralOffset(state, axis, shaft_centre);
     const double distance = offset.norm();
     if (distance > 0) report.normal = offset / distance;
     const Vec3& n = report.normal;
@@ -193,6 +206,10 @@ RingContact::Report RingContact::calcReport(const State& state) const {
   RingContact::Report report = impl.evaluate(state).report;
   if (impl.isFailed(state)) report.normal_force_N = report.friction_force_N = 0;
   return report;
+}
+
+double RingContact::calcPenetration(const State& state) const {
+  return static_cast<const RingContactImplementation&>(getImplementation()).penetration(state);
 }
 
 double RingContact::getAnchorDeflection(const State& state) const {

@@ -205,14 +205,44 @@ Trajectory simulate(const ModelDescription& model, const ProgressCallback& progr
   // so that it carries the current failure flags; between events only its
   // time and continuous variables change.
   State scratch;
-  auto interpolant = [&](double t) {
+  auto interpolateInto = [&](double t) {
     const double h = current.time_s - previous.time_s;
     const CubicHermiteWeights w = cubicHermiteWeights(h > 0 ? (t - previous.time_s) / h : 1.0);
     scratch.setTime(t);
-    scratch.updY() = w.h00 * previous.y + (w.h10 * h) * previous.ydot + w.h01 * current.y +
-                     (w.h11 * h) * current.ydot;
+    // In place, each element summed in the order of the vector expression
+    // h00 y0 + h10 h y0' + h01 y1 + h11 h y1' (the same bits), without its
+    // three temporary vectors.
+    const double a0 = w.h00, a1 = w.h10 * h, a2 = w.h01, a3 = w.h11 * h;
+    Vector& y = scratch.updY();
+    // Through the data pointers where the vectors are contiguous (always, for
+    // a State's y and our own copies): element access in a Simbody built
+    // without NDEBUG is a checked call per element.
+    if (y.hasContiguousData() && previous.y.hasContiguousData() &&
+        previous.ydot.hasContiguousData() && current.y.hasContiguousData() &&
+        current.ydot.hasContiguousData()) {
+      double* out = y.updContiguousScalarData();
+      const double *y0 = previous.y.getContiguousScalarData(),
+                   *f0 = previous.ydot.getContiguousScalarData(),
+                   *y1 = current.y.getContiguousScalarData(),
+                   *f1 = current.ydot.getContiguousScalarData();
+      for (int i = 0; i < y.size(); ++i) out[i] = a0 * y0[i] + a1 * f0[i] + a2 * y1[i] + a3 * f1[i];
+      return;
+    }
+    for (int i = 0; i < y.size(); ++i)
+      y[i] = a0 * previous.y[i] + a1 * previous.ydot[i] + a2 * current.y[i] + a3 * current.ydot[i];
+  };
+  auto interpolant = [&](double t) {
+    interpolateInto(t);
     system.realize(scratch, Stage::Velocity);
     return rotor.sample(scratch);
+  };
+  // A contact's onset or release is searched for with its penetration only:
+  // positions, no velocities, forces or channels.
+  const std::vector<RingContact>& contacts = rotor.contacts();
+  auto penetration = [&](std::size_t contact, double t) {
+    interpolateInto(t);
+    system.realize(scratch, Stage::Position);
+    return contacts[contact].calcPenetration(scratch);
   };
   auto restartRecorder = [&](const State& state) {
     keep(current, state);
@@ -233,7 +263,7 @@ Trajectory simulate(const ModelDescription& model, const ProgressCallback& progr
     keep(current, step_end);
     emitOutputsUpTo(step_end);
     const PowerState power = powerOf(system, rotor.matter(), step_end);
-    recorder.step(rotor.sample(step_end), power.kinetic_J, power.power_W, interpolant);
+    recorder.step(rotor.sample(step_end), power.kinetic_J, power.power_W, interpolant, penetration);
   };
 
   double last_event_time = NaN;

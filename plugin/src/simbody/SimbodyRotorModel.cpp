@@ -508,6 +508,9 @@ void SimbodyRotorModel::sampleChannels(const State& state, std::vector<double>& 
 TrajectorySample SimbodyRotorModel::sample(const State& state) const {
   TrajectorySample sample;
   sample.time_s = state.getTime();
+  sample.stations.reserve(stations_.size() + station_nodes_.size());
+  sample.races.reserve(races_.size());
+  sample.contacts.reserve(contacts_.size());
   auto body_sample = [&](const MobilizedBody::Planar& body) {
     const Vec3& q = body.getQ(state);
     return BodySample{q[1], q[2], body.getU(state)[0]};

@@ -126,14 +126,20 @@ void StepHistoryRecorder::observeExtremes(const TrajectorySample& sample) {
 
 double StepHistoryRecorder::locateCrossing(std::size_t c, double t_low, double t_high,
                                            bool touching_at_high,
-                                           const StepInterpolant& interpolant) const {
+                                           const StepInterpolant& interpolant,
+                                           const ContactPenetrationProbe& penetration) const {
+  // With an engine's normal law the force is zero unless the surfaces
+  // overlap, so the penetration alone says what isTouching says.
+  auto touchingAt = [&](double t) {
+    return penetration ? penetration(c, t) > 0 : isTouching(interpolant(t).contacts[c]);
+  };
   // Bisection on "touching": robust whatever the interpolant (a step's dense
   // output, or sample-and-hold between samples); a 1e-4 s step needs about
   // 17 halvings to reach the tolerance, paid only at onsets and releases.
   while (t_high - t_low > kLocationTolerance_s) {
     const double t = 0.5 * (t_low + t_high);
     if (!(t > t_low && t < t_high)) break;  // rounding: the bracket cannot shrink
-    if (isTouching(interpolant(t).contacts[c]) == touching_at_high)
+    if (touchingAt(t) == touching_at_high)
       t_high = t;
     else
       t_low = t;
@@ -218,7 +224,8 @@ void StepHistoryRecorder::restart(const TrajectorySample& sample, double kinetic
 }
 
 void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, double power_W,
-                               const StepInterpolant& interpolant) {
+                               const StepInterpolant& interpolant,
+                               const ContactPenetrationProbe& penetration) {
   if (!started_) throw std::logic_error("step history: step() before restart()");
   if (end.contacts.size() != tracks_.size())
     throw std::invalid_argument("step history: sample has the wrong number of contacts");
@@ -228,7 +235,8 @@ void StepHistoryRecorder::step(const TrajectorySample& end, double kinetic_J, do
     const ContactSample& now = end.contacts[c];
     const bool touching = isTouching(now);
     if (touching != tracks_[c].in_contact) {
-      const double t_cross = locateCrossing(c, previous_time_s_, end.time_s, touching, interpolant);
+      const double t_cross = locateCrossing(c, previous_time_s_, end.time_s, touching, interpolant,
+                                            penetration);
       if (touching)
         open(c, t_cross);
       else

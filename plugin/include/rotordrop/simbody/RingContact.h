@@ -63,6 +63,11 @@ class RingContact : public FailableForce {
   RingContact() = default;
 
   Report calcReport(const SimTK::State& state) const;
+  /// Report::penetration_m alone, bit for bit, from a state realized to
+  /// Stage::Position: the normal force is zero unless the penetration is
+  /// positive, so this says whether the contact touches, at a fraction of
+  /// the cost (the step history's onset and release search probes it).
+  double calcPenetration(const SimTK::State& state) const;
   /// Elastic anchor deflection s (m) and sliding state sigma (0 stick .. 1 slide).
   double getAnchorDeflection(const SimTK::State& state) const;
   double getSlidingState(const SimTK::State& state) const;

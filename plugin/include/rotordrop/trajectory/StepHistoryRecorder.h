@@ -15,6 +15,13 @@ namespace rotordrop {
 
 /// The run's sample at any time inside the step just taken.
 using StepInterpolant = std::function<TrajectorySample(double time_s)>;
+/// The penetration of one contact (index into the samples' contacts) at any
+/// time inside the step just taken: what the interpolated sample's
+/// ContactSample::penetration_m would be, bit for bit, computed without the
+/// rest of the sample. An engine offers it where a whole sample costs much
+/// more; only valid for engines whose normal force is zero unless the
+/// penetration is positive (every normal law does so).
+using ContactPenetrationProbe = std::function<double(std::size_t contact, double time_s)>;
 
 /// Records the StepHistory of one run. Call restart() with the first state,
 /// step() after every accepted step, restart() again after an event changed
@@ -34,10 +41,11 @@ class StepHistoryRecorder {
   /// state (NaN if the engine cannot tell; the energy balance is then off).
   void restart(const TrajectorySample& sample, double kinetic_J, double power_W);
 
-  /// An accepted step ended at end.time_s; interpolant is valid between the
-  /// previous step end (or restart) and end.time_s.
+  /// An accepted step ended at end.time_s; interpolant (and penetration, if
+  /// given: onsets and releases are then located with it) is valid between
+  /// the previous step end (or restart) and end.time_s.
   void step(const TrajectorySample& end, double kinetic_J, double power_W,
-            const StepInterpolant& interpolant);
+            const StepInterpolant& interpolant, const ContactPenetrationProbe& penetration = {});
 
   /// Integrates every channel of unit "W" among channels (the engine's
   /// element channels, before restart()) over the accepted steps (Simpson's
@@ -84,7 +92,8 @@ class StepHistoryRecorder {
   /// starts no interval.
   void observeChannels(const TrajectorySample& sample, double previous_time_s);
   double locateCrossing(std::size_t contact, double t_low, double t_high, bool touching_at_high,
-                        const StepInterpolant& interpolant) const;
+                        const StepInterpolant& interpolant,
+                        const ContactPenetrationProbe& penetration) const;
 
   StepHistory history_;
   std::vector<ContactTrack> tracks_;
