@@ -40,7 +40,19 @@ template <class T, class = void>
 struct HasName : std::false_type {};
 template <class T>
 struct HasName<T, std::void_t<decltype(std::declval<const T&>().name)>> : std::true_type {};
+template <class T, class = void>
+struct HasSourceLine : std::false_type {};
+template <class T>
+struct HasSourceLine<T, std::void_t<decltype(std::declval<const T&>().source_line)>>
+    : std::true_type {};
 }  // namespace detail
+
+/// Whether a description remembers the line of the model file it was read
+/// from (source_line): the reader sets it for every element, and the
+/// comparison leaves it out, since where a value came from is not part of
+/// the model.
+template <class Description>
+constexpr bool kHasSourceLine = detail::HasSourceLine<Description>::value;
 
 /// The element's name for messages, empty for unnamed ones (failures).
 template <class Description>

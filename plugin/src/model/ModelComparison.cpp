@@ -41,9 +41,10 @@ std::string shown(Enum value) {
 
 /// Walks two descriptions in step and remembers the first difference. Each
 /// item's compare function accounts for every member of its struct: bound()
-/// for the members the schema binds, field() or list() for the others,
-/// ignore() for those that are not part of the model (where a value was
-/// read); list() holds the count to the struct's member count, so a member
+/// for the members the schema binds (references included), field() or
+/// list() for the others, ignore() for those that are not part of the model;
+/// where an item was read (source_line) is left out for every struct that
+/// has it. list() holds the count to the struct's member count, so a member
 /// added without its comparison fails every comparison of that kind.
 class Comparison {
  public:
@@ -122,7 +123,7 @@ class Comparison {
     const std::string enclosing_prefix = prefix_;
     const std::size_t enclosing_seen = members_seen_;
     prefix_ += path + ".";
-    compare(*this, a, b);
+    compareMembers(a, b, compare);
     prefix_ = enclosing_prefix;
     members_seen_ = enclosing_seen;
   }
@@ -134,7 +135,7 @@ class Comparison {
       const std::string& name, const std::function<void(Comparison&, const T&, const T&)>& compare) {
     static const std::size_t accounted = [&] {
       Comparison probe;
-      compare(probe, T{}, T{});
+      probe.compareMembers(T{}, T{}, compare);
       return probe.members_seen_;
     }();
     if (accounted != detail::aggregateFieldCount<T>())
@@ -145,15 +146,30 @@ class Comparison {
                              "comparison (ModelComparison.cpp)");
   }
 
+  /// compare, and the line the item was read from, which is not part of
+  /// the model.
+  template <class T>
+  void compareMembers(const T& a, const T& b,
+                      const std::function<void(Comparison&, const T&, const T&)>& compare) {
+    compare(*this, a, b);
+    if constexpr (kHasSourceLine<T>) ignore("source_line");
+  }
+
   std::string prefix_;
   std::string difference_;
   std::size_t members_seen_ = 0;
 };
 
+/// An item that is its declaration: every member bound. The member count
+/// (list()) catches a struct with a member this leaves out.
+template <class Description>
+void compareItem(Comparison& c, const Description& a, const Description& b) {
+  c.bound(a, b);
+}
+
 void compareItem(Comparison& c, const MaterialDescription& a, const MaterialDescription& b) {
   c.bound(a, b);
   c.field("shear_modulus_Pa", a.shear_modulus_Pa, b.shear_modulus_Pa);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const ShaftSectionDescription& a, const ShaftSectionDescription& b) {
@@ -161,7 +177,6 @@ void compareItem(Comparison& c, const ShaftSectionDescription& a, const ShaftSec
   c.field("rotor", a.rotor, b.rotor);
   c.field("material", a.material, b.material);
   c.field("min_elements", a.min_elements, b.min_elements);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const DiskDescription& a, const DiskDescription& b) {
@@ -170,7 +185,6 @@ void compareItem(Comparison& c, const DiskDescription& a, const DiskDescription&
   c.field("mass_kg", a.mass_kg, b.mass_kg);
   c.field("polar_inertia_kg_m2", a.polar_inertia_kg_m2, b.polar_inertia_kg_m2);
   c.field("diametral_inertia_kg_m2", a.diametral_inertia_kg_m2, b.diametral_inertia_kg_m2);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const RotorDescription& a, const RotorDescription& b) {
@@ -183,7 +197,6 @@ void compareItem(Comparison& c, const RotorDescription& a, const RotorDescriptio
                           [](Comparison& n, const DiskDescription& x, const DiskDescription& y) {
                             compareItem(n, x, y);
                           });
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const RotorMesh& a, const RotorMesh& b) {
@@ -202,39 +215,17 @@ void compareItem(Comparison& c, const StationDescription& a, const StationDescri
   c.field("unbalance_phase_rad", a.unbalance_phase_rad, b.unbalance_phase_rad);
   c.field("rotor", a.rotor, b.rotor);
   c.field("position_m", a.position_m, b.position_m);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const RaceDescription& a, const RaceDescription& b) {
   c.bound(a, b);
   c.field("position_m", a.position_m, b.position_m);
-  c.ignore("source_line");
-}
-
-/// The bearing-like elements: where they act and on what (references the
-/// reader checks by hand), then their bound parameters.
-template <class Description>
-void compareAtStation(Comparison& c, const Description& a, const Description& b) {
-  c.bound(a, b);
-  c.field("station", a.station, b.station);
-  c.field("housing", a.housing, b.housing);
-  c.ignore("source_line");
-}
-void compareItem(Comparison& c, const FluidFilmBearingDescription& a,
-                 const FluidFilmBearingDescription& b) {
-  compareAtStation(c, a, b);
-}
-void compareItem(Comparison& c, const MagneticBearingDescription& a,
-                 const MagneticBearingDescription& b) {
-  compareAtStation(c, a, b);
 }
 
 void compareItem(Comparison& c, const ControlledMagneticBearingDescription& a,
                                const ControlledMagneticBearingDescription& b) {
   c.bound(a, b);
-  c.field("station", a.station, b.station);
   c.field("sensor_station", a.sensor_station, b.sensor_station);
-  c.field("housing", a.housing, b.housing);
   c.field("current_stiffness_N_A", a.current_stiffness_N_A, b.current_stiffness_N_A);
   c.field("position_stiffness_N_m", a.position_stiffness_N_m, b.position_stiffness_N_m);
   c.field("magnet_constant_N_m2_A2", a.magnet_constant_N_m2_A2, b.magnet_constant_N_m2_A2);
@@ -243,50 +234,22 @@ void compareItem(Comparison& c, const ControlledMagneticBearingDescription& a,
   c.field("current_limit_A", a.current_limit_A, b.current_limit_A);
   c.field("numerator", a.numerator, b.numerator);
   c.field("denominator", a.denominator, b.denominator);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const ShaftCouplingDescription& a, const ShaftCouplingDescription& b) {
   c.bound(a, b);
   c.field("stations", a.stations, b.stations);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const RaceSupportDescription& a, const RaceSupportDescription& b) {
   c.bound(a, b);
-  c.field("race", a.race, b.race);
-  c.field("housing", a.housing, b.housing);
   c.field("drag_radius_m", a.drag_radius_m, b.drag_radius_m);
   c.field("stop_clearance_m", a.stop_clearance_m, b.stop_clearance_m);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const BallBearingDescription& a, const BallBearingDescription& b) {
   c.bound(a, b);
-  c.field("race", a.race, b.race);
-  c.field("housing", a.housing, b.housing);
-  c.field("outer_race", a.outer_race, b.outer_race);
   c.field("bore_diameter_m", a.bore_diameter_m, b.bore_diameter_m);
-  c.ignore("source_line");
-}
-
-void compareItem(Comparison& c, const RingContactDescription& a, const RingContactDescription& b) {
-  c.bound(a, b);
-  c.field("station", a.station, b.station);
-  c.field("race", a.race, b.race);
-  c.field("housing", a.housing, b.housing);
-  c.ignore("source_line");
-}
-
-void compareItem(Comparison& c, const HousingDescription& a, const HousingDescription& b) {
-  c.bound(a, b);
-  c.ignore("source_line");
-}
-
-void compareItem(Comparison& c, const MountDescription& a, const MountDescription& b) {
-  c.bound(a, b);
-  c.field("housing", a.housing, b.housing);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const FailureEvent& a, const FailureEvent& b) {
@@ -302,25 +265,11 @@ void compareItem(Comparison& c, const FailureEvent& a, const FailureEvent& b) {
   c.field("housing", a.housing, b.housing);
   c.field("channel", a.channel, b.channel);
   c.field("threshold", a.threshold, b.threshold);
-  c.ignore("source_line");
-}
-
-void compareItem(Comparison& c, const StatePerturbation& a, const StatePerturbation& b) {
-  c.bound(a, b);
-  c.field("body", a.body, b.body);
-  c.ignore("source_line");
-}
-
-void compareItem(Comparison& c, const SimulationSettings& a, const SimulationSettings& b) {
-  c.bound(a, b);
-  c.ignore("source_line");
 }
 
 void compareItem(Comparison& c, const DriveDescription& a, const DriveDescription& b) {
   c.bound(a, b);
-  c.field("station", a.station, b.station);
   c.field("end_torque_N_m", a.end_torque_N_m, b.end_torque_N_m);
-  c.ignore("source_line");
 }
 
 }  // namespace

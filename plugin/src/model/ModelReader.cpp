@@ -27,6 +27,7 @@
 #include <typeinfo>
 #include <utility>
 
+#include "DescriptionLists.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/TransferFunctionController.h"
 #include "rotordrop/model/Quantity.h"
@@ -569,26 +570,44 @@ class ElementValues {
   const RawElement& element_;
 };
 
+/// The element's bindings are to members of the description being filled
+/// (of type `type`): a declaration bound to another struct is a mistake in
+/// the schema table.
+void requireOwner(const ElementValues& values, const AttributeSchema& attribute,
+                  std::type_index type) {
+  if (attribute.binding.owner != type)
+    throw std::logic_error("rotordrop reader: <" + values.raw().schema->name + "> attribute '" +
+                           attribute.name + "' is bound to another description");
+}
+
 /// Converts every attribute of the element that its declaration binds to a
-/// member of Description (ModelSchema.h: unit, range, choice word, default)
-/// into that member, in the declaration's order; the caller converts the
-/// rest (checked references, alternative forms, derived values) and checks
-/// across attributes.
-template <class Description>
-void convertBound(const ElementValues& values, Description& description) {
+/// member of the description (ModelSchema.h: unit, range, choice word,
+/// default) into that member, in the declaration's order; the bound
+/// references are Converter::resolveReferences', the rest (alternative
+/// forms, derived values) and the checks across attributes the caller's.
+void convertValues(const ElementValues& values, void* description, std::type_index type) {
   for (const auto& attribute : values.raw().schema->attributes) {
     const AttributeBinding& binding = attribute.binding;
-    if (!binding.convertedFromBinding()) continue;
-    if (binding.owner != std::type_index(typeid(Description)))
+    if (!binding.convertedFromBinding() || binding.isReference()) continue;
+    requireOwner(values, attribute, type);
+    if (attribute.kind == QuantityKind::Reference)
       throw std::logic_error("rotordrop reader: <" + values.raw().schema->name + "> attribute '" +
-                             attribute.name + "' is bound to another description");
+                             attribute.name + "' is a reference bound without what it may name");
     if (attribute.kind == QuantityKind::Choice)
-      binding.set_word(&description, values.choice(attribute.name));
+      binding.set_word(description, values.choice(attribute.name));
     else if (isNumericKind(attribute.kind))
-      binding.set_number(&description, values.number(attribute.name));
+      binding.set_number(description, values.number(attribute.name));
     else
-      binding.set_word(&description, values.text(attribute.name));
+      binding.set_word(description, values.text(attribute.name));
   }
+}
+
+/// The same for a description of a type known here, which also remembers
+/// the element's line.
+template <class Description>
+void convertValues(const ElementValues& values, Description& description) {
+  if constexpr (kHasSourceLine<Description>) description.source_line = values.line();
+  convertValues(values, &description, typeid(Description));
 }
 
 class Converter {
@@ -608,12 +627,10 @@ class Converter {
       const ElementValues values(element);
       const std::string& tag = element.schema->name;
       if (tag == "gravity") readGravity(values, model);
-      else if (tag == "station") model.stations.push_back(readStation(values));
-      else if (tag == "race") model.races.push_back(readRace(values));
+      else if (element.schema->body) readStored(values, model);
       else if (tag == "simulation") model.simulation = readSimulation(values);
       else if (tag == "material") model.materials.push_back(readMaterial(values));
       else if (tag == "rotor") model.rotors.push_back(readRotor(values, model));
-      else if (tag == "housing") model.housings.push_back(readHousing(values));
     }
     // The flexible rotor's parts, in file order: the order of the sections
     // is their order along the axis.
@@ -636,21 +653,20 @@ class Converter {
       const ElementValues values(element);
       const std::string& tag = element.schema->name;
       if (tag == "shaft") model.shaft_couplings.push_back(readShaft(values));
-      else if (tag == "magnetic_bearing") model.magnetic_bearings.push_back(readMagnetic(values, model));
-      else if (tag == "fluid_film_bearing")
-        model.fluid_film_bearings.push_back(readFluidFilm(values, model));
       else if (tag == "ring_contact") {
         model.ring_contacts.push_back(readRingContact(values, model));
         placeRace(values, model);
-      } else if (tag == "mount") model.mounts.push_back(readMount(values, model));
-      else if (tag == "failure") {
+      } else if (tag == "failure") {
         model.failures.push_back(readFailure(values, model));
         failure_elements_.push_back(&element);
       }
-      else if (tag == "perturbation") model.perturbations.push_back(readPerturbation(values, model));
       else if (tag == "controlled_magnetic_bearing")
         model.controlled_magnetic_bearings.push_back(readControlledMagnetic(values, model));
       else if (tag == "drive") model.drives.push_back(readDrive(values, model));
+      // The kinds that are their declaration (ElementStorage), where the
+      // schema keeps them.
+      else if (element.schema->storage.declared() && !element.schema->body)
+        readStored(values, model);
     }
     // Supports last: the drag radius defaults to a ring contact's ring radius.
     for (const auto& element : flat_.elements)
@@ -702,42 +718,76 @@ class Converter {
     return reference(values, attribute, tags, noun, trim(values.text(attribute)));
   }
 
+  /// Resolves every reference the element's declaration binds to a member
+  /// of Description (ModelSchema.h: what it may name, and its form) into that
+  /// member, in the declaration's order, with the checks of its form.
+  void resolveReferences(const ElementValues& values, void* description, std::type_index type,
+                         const ModelDescription& model) const {
+    for (const auto& attribute : values.raw().schema->attributes) {
+      const AttributeBinding& binding = attribute.binding;
+      if (!binding.convertedFromBinding() || !binding.isReference()) continue;
+      requireOwner(values, attribute, type);
+      const ReferenceBinding& target = binding.reference;
+      switch (target.form) {
+        case ReferenceForm::Attachment:
+          binding.set_word(description,
+                           attachedStation(values, model, target.tags, target.noun, attribute.name));
+          break;
+        case ReferenceForm::Housing:
+          binding.set_word(description, housingReference(values, model, attribute.name));
+          break;
+        case ReferenceForm::Plain:
+          // Absent, an optional reference leaves its member empty (no race: a fixed ring).
+          if (values.has(attribute.name))
+            binding.set_word(description, reference(values, attribute.name, target.tags, target.noun));
+          break;
+        case ReferenceForm::None: break;
+      }
+    }
+  }
+  template <class Description>
+  void resolveReferences(const ElementValues& values, Description& description,
+                         const ModelDescription& model) const {
+    resolveReferences(values, &description, typeid(Description), model);
+  }
+
+  /// Everything the element's declaration binds: references first (as the
+  /// reader has always checked them), then the values.
+  template <class Description>
+  void convertBound(const ElementValues& values, Description& description,
+                    const ModelDescription& model) const {
+    resolveReferences(values, description, model);
+    convertValues(values, description);
+  }
+
+  /// An element of a kind that is its declaration and nothing else
+  /// (ElementStorage: every attribute bound, no check across attributes),
+  /// appended to the model's list of its kind.
+  void readStored(const ElementValues& values, ModelDescription& model) const {
+    const ElementStorage& storage = values.raw().schema->storage;
+    if (!storage.declared())
+      throw std::logic_error("rotordrop reader: <" + values.raw().schema->name +
+                             "> has no storage declared in the schema");
+    void* description = storage.append(model);
+    storage.set_source_line(description, values.line());
+    resolveReferences(values, description, storage.description, model);
+    convertValues(values, description, storage.description);
+  }
+
   static void readGravity(const ElementValues& values, ModelDescription& model) {
-    convertBound(values, model);
+    convertValues(values, model);
     model.gravity_m_s2[2] = 0.0;  // the rotor axis: motion is planar
   }
 
-  static StationDescription readStation(const ElementValues& values) {
-    StationDescription station;
-    convertBound(values, station);
-    station.source_line = values.line();
-    return station;
-  }
-
-  // --- the housing ------------------------------------------------------------
-
-  static HousingDescription readHousing(const ElementValues& values) {
-    HousingDescription housing;
-    convertBound(values, housing);
-    housing.source_line = values.line();
-    return housing;
-  }
-
-  MountDescription readMount(const ElementValues& values, const ModelDescription& model) const {
-    MountDescription mount;
-    mount.housing = housingReference(values, model);
-    convertBound(values, mount);
-    mount.source_line = values.line();
-    return mount;
-  }
-
-  /// The housing an element names (empty if it names none). A housing sits
-  /// on the axis of a flexible rotor, whose positions say where it is acted on.
-  std::string housingReference(const ElementValues& values, const ModelDescription& model) const {
-    if (!values.has("housing")) return "";
-    const std::string name = reference(values, "housing", {"housing"}, "housing");
+  /// The housing an element names in `attribute` (empty if it names none).
+  /// A housing sits on the axis of a flexible rotor, whose positions say
+  /// where it is acted on.
+  std::string housingReference(const ElementValues& values, const ModelDescription& model,
+                               const std::string& attribute) const {
+    if (!values.has(attribute)) return "";
+    const std::string name = reference(values, attribute, {"housing"}, "housing");
     if (!model.hasFlexibleRotor())
-      throw values.error("housing", "attribute 'housing' names '" + name +
+      throw values.error(attribute, "attribute '" + attribute + "' names '" + name +
                                         "', but the model has no flexible <rotor>; expected a "
                                         "housing only with a <rotor> (its elements act at axial "
                                         "positions)");
@@ -762,18 +812,11 @@ class Converter {
     }
   }
 
-  static RaceDescription readRace(const ElementValues& values) {
-    RaceDescription race;
-    convertBound(values, race);
-    race.source_line = values.line();
-    return race;
-  }
-
   // --- the flexible rotor --------------------------------------------------
 
   static MaterialDescription readMaterial(const ElementValues& values) {
     MaterialDescription material;
-    convertBound(values, material);
+    convertValues(values, material);
     const bool has_shear = values.has("shear_modulus"), has_poisson = values.has("poisson_ratio");
     if (has_shear && has_poisson)
       throw values.error("poisson_ratio",
@@ -800,7 +843,6 @@ class Converter {
                 formatSi(modulus / (2 * material.shear_modulus_Pa) - 1, "") +
                 "); expected a shear modulus > youngs_modulus / 3 for an isotropic material");
     }
-    material.source_line = values.line();
     return material;
   }
 
@@ -813,8 +855,7 @@ class Converter {
                        "; expected at most one <rotor> per model");
     rotor_element_ = &values.raw();
     RotorDescription rotor;
-    convertBound(values, rotor);
-    rotor.source_line = values.line();
+    convertValues(values, rotor);
     return rotor;
   }
 
@@ -831,7 +872,7 @@ class Converter {
   ShaftSectionDescription readSection(const ElementValues& values) const {
     ShaftSectionDescription section;
     section.rotor = reference(values, "rotor", {"rotor"}, "rotor");
-    convertBound(values, section);
+    convertValues(values, section);
     checkBore(values, section.inner_diameter_m, section.outer_diameter_m);
     section.material = reference(values, "material", {"material"}, "material");
     const double elements = values.number("elements");
@@ -840,7 +881,6 @@ class Converter {
                                          "; expected a whole number of beam elements " +
                                          values.rangeText("elements"));
     section.min_elements = static_cast<int>(elements);
-    section.source_line = values.line();
     return section;
   }
 
@@ -849,7 +889,7 @@ class Converter {
     disk.rotor = reference(values, "rotor", {"rotor"}, "rotor");
     // The position is checked against the rotor's length once all its
     // sections are read.
-    convertBound(values, disk);
+    convertValues(values, disk);
     static const char* const kInertias[] = {"mass", "polar_inertia", "diametral_inertia"};
     static const char* const kGeometry[] = {"width", "outer_diameter", "inner_diameter", "material"};
     const char* geometry_given = nullptr;
@@ -896,7 +936,6 @@ class Converter {
       disk.polar_inertia_kg_m2 = values.number("polar_inertia");
       disk.diametral_inertia_kg_m2 = values.number("diametral_inertia");
     }
-    disk.source_line = values.line();
     return disk;
   }
 
@@ -1140,25 +1179,14 @@ class Converter {
     if (shaft.stations.size() < 2)
       throw values.error("stations", "attribute 'stations' lists only one station; expected at "
                                      "least two stations to couple");
-    convertBound(values, shaft);
-    shaft.source_line = values.line();
+    convertValues(values, shaft);
     return shaft;
-  }
-
-  MagneticBearingDescription readMagnetic(const ElementValues& values,
-                                          const ModelDescription& model) const {
-    MagneticBearingDescription bearing;
-    bearing.station = attachedStation(values, model, {"station"}, "station");
-    bearing.housing = housingReference(values, model);
-    convertBound(values, bearing);
-    bearing.source_line = values.line();
-    return bearing;
   }
 
   ControlledMagneticBearingDescription readControlledMagnetic(const ElementValues& values,
                                                               const ModelDescription& model) const {
     ControlledMagneticBearingDescription amb;
-    amb.station = attachedStation(values, model, {"station"}, "station");
+    resolveReferences(values, amb, model);
     amb.sensor_station = amb.station;
     if (values.has("sensor_position")) {
       if (!model.hasFlexibleRotor())
@@ -1172,8 +1200,7 @@ class Converter {
       if (node < 0) throw std::logic_error("rotordrop reader: no mesh node at a sensor position");
       amb.sensor_station = model.stations.at(static_cast<std::size_t>(node)).name;
     }
-    amb.housing = housingReference(values, model);
-    convertBound(values, amb);
+    convertValues(values, amb);
     readAmbController(values, amb);
 
     // Exactly one form of the magnet per law; a value the law derives is
@@ -1222,7 +1249,6 @@ class Converter {
                          "attribute 'current_limit' is " + values.quantity("current_limit").as_written +
                              ", above the bias current; expected at most bias_current with "
                              "law=\"nonlinear\" (a coil current i0 - ic would reverse)");
-    amb.source_line = values.line();
     return amb;
   }
 
@@ -1297,28 +1323,16 @@ class Converter {
     return out;
   }
 
-  FluidFilmBearingDescription readFluidFilm(const ElementValues& values,
-                                            const ModelDescription& model) const {
-    FluidFilmBearingDescription bearing;
-    bearing.station = attachedStation(values, model, {"station"}, "station");
-    bearing.housing = housingReference(values, model);
-    convertBound(values, bearing);
-    bearing.source_line = values.line();
-    return bearing;
-  }
-
   RingContactDescription readRingContact(const ElementValues& values,
                                          const ModelDescription& model) const {
     RingContactDescription contact;
-    contact.station = attachedStation(values, model, {"station"}, "station");
-    if (values.has("race")) contact.race = reference(values, "race", {"race"}, "race");
-    contact.housing = housingReference(values, model);
+    resolveReferences(values, contact, model);
     if (!contact.race.empty() && !contact.housing.empty())
       throw values.error("housing", "attribute 'housing' is given for a ring formed by race '" +
                                         contact.race + "'; expected housing only for a ring fixed "
                                         "in a housing (no race): a race is carried by its "
                                         "<race_support>'s housing");
-    convertBound(values, contact);
+    convertValues(values, contact);
 
     const std::string law = keyword(contact.normal_law);
     if (values.has("exponent")) {
@@ -1369,9 +1383,7 @@ class Converter {
   RaceSupportDescription readRaceSupport(const ElementValues& values,
                                          const ModelDescription& model) const {
     RaceSupportDescription support;
-    support.race = reference(values, "race", {"race"}, "race");
-    support.housing = housingReference(values, model);
-    convertBound(values, support);
+    convertBound(values, support, model);
     if (values.has("drag_radius")) {
       support.drag_radius_m = values.number("drag_radius");
     } else {
@@ -1394,8 +1406,7 @@ class Converter {
 
   DriveDescription readDrive(const ElementValues& values, const ModelDescription& model) const {
     DriveDescription drive;
-    drive.station = attachedStation(values, model, {"station"}, "station");
-    convertBound(values, drive);
+    convertBound(values, drive, model);
     drive.end_torque_N_m = drive.torque_N_m;
     if (values.has("end_torque")) {
       if (!(drive.ramp_time_s > 0))
@@ -1429,9 +1440,7 @@ class Converter {
   BallBearingDescription readBallBearing(const ElementValues& values,
                                          const ModelDescription& model) const {
     BallBearingDescription bearing;
-    bearing.race = reference(values, "race", {"race"}, "race");
-    bearing.housing = housingReference(values, model);
-    convertBound(values, bearing);
+    convertBound(values, bearing, model);
     const double balls = values.number("balls");
     if (balls != std::floor(balls))
       throw values.error("balls", "attribute 'balls' is " + values.quantity("balls").as_written +
@@ -1468,7 +1477,6 @@ class Converter {
       }
     }
     if (values.has("outer_race")) readOuterRace(values, model, bearing);
-    bearing.source_line = values.line();
     return bearing;
   }
 
@@ -1476,7 +1484,6 @@ class Converter {
   /// race_support whose torsional law holds its spin, and nothing else.
   void readOuterRace(const ElementValues& values, const ModelDescription& model,
                      BallBearingDescription& bearing) const {
-    bearing.outer_race = reference(values, "outer_race", {"race"}, "race");
     const std::string& outer = bearing.outer_race;
     if (outer == bearing.race)
       throw values.error("outer_race", "attribute 'outer_race' names race '" + outer +
@@ -1550,13 +1557,12 @@ class Converter {
       return tags;
     }();
     FailureEvent failure;
-    convertBound(values, failure);
+    convertBound(values, failure, model);
     // The time's range first, as when it was the only form.
     if (values.has("time")) failure.time_s = values.number("time");
     failure.elements = values.names("elements");
     for (const auto& name : failure.elements) reference(values, "elements", force_elements, "force element", name);
     checkFailureMode(values, failure);
-    failure.source_line = values.line();
     readFailureTrigger(values, model, failure);
     return failure;
   }
@@ -1666,18 +1672,9 @@ class Converter {
     }
   }
 
-  StatePerturbation readPerturbation(const ElementValues& values,
-                                     const ModelDescription& model) const {
-    StatePerturbation perturbation;
-    convertBound(values, perturbation);
-    perturbation.body = attachedStation(values, model, {"station", "race"}, "station or race");
-    perturbation.source_line = values.line();
-    return perturbation;
-  }
-
   static SimulationSettings readSimulation(const ElementValues& values) {
     SimulationSettings simulation;
-    convertBound(values, simulation);
+    convertValues(values, simulation);
     if (simulation.output_interval_s > simulation.end_time_s)
       throw values.error("output_interval",
                          "attribute 'output_interval' is " + values.quantity("output_interval").as_written +
@@ -1685,7 +1682,6 @@ class Converter {
                              "; expected output_interval <= end_time");
     // A fixed step may be longer than the output interval: the engines
     // interpolate the samples within the steps.
-    simulation.source_line = values.line();
     return simulation;
   }
 

@@ -212,6 +212,26 @@ AttributeSchema boundByHand(AttributeSchema attribute, Member Description::*memb
   return attribute;
 }
 
+/// A reference bound to the std::string member it fills: the name of an
+/// element with one of `tags`, called `noun` in messages. An attachable
+/// element's station (body) reference becomes its attachment (attachable()).
+template <class Description>
+AttributeSchema boundReference(AttributeSchema attribute, std::string Description::*member,
+                               std::vector<std::string> tags, std::string noun) {
+  attribute = bound(std::move(attribute), member);
+  attribute.binding.reference = {ReferenceForm::Plain, std::move(tags), std::move(noun)};
+  return attribute;
+}
+
+/// A housing= reference bound to its member: a <housing>, only in a model
+/// with a flexible rotor (whose positions say where the housing is acted on).
+template <class Description>
+AttributeSchema boundHousing(AttributeSchema attribute, std::string Description::*member) {
+  attribute = boundReference(std::move(attribute), member, {"housing"}, "housing");
+  attribute.binding.reference.form = ReferenceForm::Housing;
+  return attribute;
+}
+
 template <class Description>
 AttributeSchema nameOf() {
   return bound(nameAttribute(), &Description::name);
@@ -238,10 +258,38 @@ ElementSchema attachable(ElementSchema element, const std::string& attribute) {
   const auto at = std::find_if(attributes.begin(), attributes.end(),
                                [&](const AttributeSchema& a) { return a.name == attribute; });
   const std::string doc = at->doc;
+  // The station reference's member and what it may name: the attachment
+  // fills that member with the station named or the mesh node placed.
+  AttributeBinding binding = at->binding;
+  if (binding.isReference()) binding.reference.form = ReferenceForm::Attachment;
   const auto next = attributes.erase(at);
-  const std::vector<AttributeSchema> forms = attachment(attribute, doc);
+  std::vector<AttributeSchema> forms = attachment(attribute, doc);
+  forms.front().binding = std::move(binding);
   attributes.insert(next, forms.begin(), forms.end());
   element.attachment_attribute = attribute;
+  return element;
+}
+
+/// An element kind that is its declaration and nothing else, kept in `list`
+/// of the model: the reader and the writer treat it generically.
+template <class Description>
+ElementSchema storedIn(ElementSchema element, std::vector<Description> ModelDescription::*list) {
+  ElementStorage& storage = element.storage;
+  storage.description = typeid(Description);
+  storage.append = [list](ModelDescription& model) -> void* { return &(model.*list).emplace_back(); };
+  storage.count = [list](const ModelDescription& model) { return (model.*list).size(); };
+  storage.item = [list](const ModelDescription& model, std::size_t index) -> const void* {
+    return &(model.*list).at(index);
+  };
+  storage.set_source_line = [](void* description, int line) {
+    static_cast<Description*>(description)->source_line = line;
+  };
+  return element;
+}
+
+/// A body others refer to, read before them.
+ElementSchema body(ElementSchema element) {
+  element.body = true;
   return element;
 }
 
@@ -257,9 +305,11 @@ ElementSchema failing(ElementSchema element) {
 }
 
 // The body that carries a stator, a race support or a fixed ring.
-AttributeSchema housingAttribute(const std::string& what) {
-  return derived("housing", K::Reference, "absent: the ground",
-                 "<housing> that carries " + what + " (flexible rotors)");
+template <class Description>
+AttributeSchema housingAttribute(const std::string& what, std::string Description::*member) {
+  return boundHousing(derived("housing", K::Reference, "absent: the ground",
+                              "<housing> that carries " + what + " (flexible rotors)"),
+                      member);
 }
 
 AttributeSchema xmlMarkup(std::string name, std::string doc) {
@@ -313,7 +363,7 @@ std::vector<ElementSchema> buildSchema() {
                     "uniform gravity in the x-y plane"});
 
   // A massless or inertia-less free body makes the mass matrix singular.
-  schema.push_back(lumpedRotorPart(
+  schema.push_back(storedIn(body(lumpedRotorPart(
       {"station", true, false,
        {nameOf<StationDescription>(),
         bound(ranged(required("mass", K::Mass, "lumped mass"), kPositive), &StationDescription::mass_kg),
@@ -330,9 +380,10 @@ std::vector<ElementSchema> buildSchema() {
               &StationDescription::shaft_radius_m),
         bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
               &StationDescription::initial_spin_rad_s)},
-       "rigid rotor station (lumped shaft mass) with x, y and spin"}));
+       "rigid rotor station (lumped shaft mass) with x, y and spin"})),
+                            &ModelDescription::stations));
 
-  schema.push_back({"race", true, false,
+  schema.push_back(storedIn(body({"race", true, false,
                     {nameOf<RaceDescription>(),
                      bound(ranged(required("mass", K::Mass, "mass"), kPositive),
                            &RaceDescription::mass_kg),
@@ -341,7 +392,8 @@ std::vector<ElementSchema> buildSchema() {
                            &RaceDescription::polar_inertia_kg_m2),
                      bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
                            &RaceDescription::initial_spin_rad_s)},
-                    "auxiliary-bearing inner race: a free body with x, y and spin"});
+                    "auxiliary-bearing inner race: a free body with x, y and spin"}),
+                            &ModelDescription::races));
 
   schema.push_back(lumpedRotorPart(failing(
       {"shaft", true, false,
@@ -468,23 +520,26 @@ std::vector<ElementSchema> buildSchema() {
 
   // The AMB is its closed-loop equivalent spring-damper, so its stiffness is
   // not the negative open-loop stiffness of the magnet.
-  schema.push_back(failing(attachable({"magnetic_bearing", true, false,
+  schema.push_back(storedIn(failing(attachable({"magnetic_bearing", true, false,
                     {nameOf<MagneticBearingDescription>(),
-                     required("station", K::Reference, "supported station"),
+                     boundReference(required("station", K::Reference, "supported station"),
+                                    &MagneticBearingDescription::station, {"station"}, "station"),
                      bound(ranged(required("stiffness", K::Stiffness, "Km"), kNonNegative),
                            &MagneticBearingDescription::stiffness_N_m),
                      bound(ranged(optional("damping", K::Damping, "0", "Cm"), kNonNegative),
                            &MagneticBearingDescription::damping_N_s_m),
-                     housingAttribute("the stator")},
+                     housingAttribute("the stator", &MagneticBearingDescription::housing)},
                     "active magnetic bearing: isotropic spring-damper to the housing"},
-                              "station")));
+                              "station")), &ModelDescription::magnetic_bearings));
 
   {
     // Only the direct terms must be >= 0; the cross-coupled terms of a
     // journal bearing can have either sign (Table 1 has Cyx = -210 N*s/m).
     ElementSchema fluid_film{"fluid_film_bearing", true, false,
                              {nameOf<FluidFilmBearingDescription>(),
-                              required("station", K::Reference, "supported station")},
+                              boundReference(required("station", K::Reference, "supported station"),
+                                             &FluidFilmBearingDescription::station, {"station"},
+                                             "station")},
                              "eight-coefficient linearized fluid-film (journal) bearing"};
     using F = FluidFilmBearingDescription;
     using Pairs = std::initializer_list<std::pair<const char*, double F::*>>;
@@ -502,13 +557,16 @@ std::vector<ElementSchema> buildSchema() {
     for (const auto& [cross, member] : Pairs{{"cxy", &F::cxy_N_s_m}, {"cyx", &F::cyx_N_s_m}})
       fluid_film.attributes.push_back(
           bound(required(cross, K::Damping, "cross-coupled damping"), member));
-    fluid_film.attributes.push_back(housingAttribute("the bearing shell"));
-    schema.push_back(failing(attachable(fluid_film, "station")));
+    fluid_film.attributes.push_back(housingAttribute("the bearing shell", &F::housing));
+    schema.push_back(storedIn(failing(attachable(fluid_film, "station")),
+                              &ModelDescription::fluid_film_bearings));
   }
 
   schema.push_back(failing(
       {"race_support", true, false,
-       {nameOf<RaceSupportDescription>(), required("race", K::Reference, "supported race"),
+       {nameOf<RaceSupportDescription>(),
+        boundReference(required("race", K::Reference, "supported race"),
+                       &RaceSupportDescription::race, {"race"}, "race"),
         bound(ranged(required("stiffness", K::Stiffness, "Kb"), kNonNegative),
               &RaceSupportDescription::stiffness_N_m),
         bound(ranged(optional("damping", K::Damping, "0", "Cb"), kNonNegative),
@@ -528,7 +586,7 @@ std::vector<ElementSchema> buildSchema() {
                        "this race",
                        "R of the drag torque; needed when drag_coefficient > 0"),
                kPositive, "a drag radius"),
-        housingAttribute("the support"),
+        housingAttribute("the support", &RaceSupportDescription::housing),
         // The housing stop (issue 9): absent, the race may travel any distance.
         ranged(derived("stop_clearance", K::Length, "required with stop_stiffness",
                        "radial travel of the race from the housing centre at which it meets "
@@ -544,7 +602,7 @@ std::vector<ElementSchema> buildSchema() {
               &RaceSupportDescription::stop_damping_N_s_m)},
        "support of a race in the housing (rolling elements)"}));
 
-  schema.push_back(
+  schema.push_back(storedIn(body(
       {"housing", true, false,
        {nameOf<HousingDescription>(),
         bound(ranged(required("mass", K::Mass, "mass of the casing"), kPositive),
@@ -558,11 +616,14 @@ std::vector<ElementSchema> buildSchema() {
                      kAnySign, "an axial position"),
               &HousingDescription::position_m)},
        "machine casing as a rigid body (lateral x, y and tilts) on <mount>s; bearings, race "
-       "supports and fixed rings that name it act on it instead of the ground"});
+       "supports and fixed rings that name it act on it instead of the ground"}),
+                            &ModelDescription::housings));
 
-  schema.push_back(failing(
+  schema.push_back(storedIn(failing(
       {"mount", true, false,
-       {nameOf<MountDescription>(), required("housing", K::Reference, "housing it carries"),
+       {nameOf<MountDescription>(),
+        boundHousing(required("housing", K::Reference, "housing it carries"),
+                     &MountDescription::housing),
         bound(ranged(required("position", K::Length, "axial position, in the rotor's z"), kAnySign,
                      "an axial position"),
               &MountDescription::position_m),
@@ -572,16 +633,20 @@ std::vector<ElementSchema> buildSchema() {
         bound(ranged(optional("damping", K::Damping, "0", "lateral damping to the ground"),
                      kNonNegative),
               &MountDescription::damping_N_s_m)},
-       "isotropic lateral spring-damper between a housing point and the ground"}));
+       "isotropic lateral spring-damper between a housing point and the ground"}),
+                            &ModelDescription::mounts));
 
   schema.push_back(failing(attachable(
       {"ring_contact", true, false,
        {nameOf<RingContactDescription>(),
-        required("station", K::Reference, "station whose shaft is inside the ring"),
-        derived("race", K::Reference, "absent: the ring is fixed in the housing",
-                "race that forms the ring"),
-        derived("housing", K::Reference, "absent: the ground",
-                "<housing> a fixed ring (no race) is part of (flexible rotors)"),
+        boundReference(required("station", K::Reference, "station whose shaft is inside the ring"),
+                       &RingContactDescription::station, {"station"}, "station"),
+        boundReference(derived("race", K::Reference, "absent: the ring is fixed in the housing",
+                               "race that forms the ring"),
+                       &RingContactDescription::race, {"race"}, "race"),
+        boundHousing(derived("housing", K::Reference, "absent: the ground",
+                             "<housing> a fixed ring (no race) is part of (flexible rotors)"),
+                     &RingContactDescription::housing),
         bound(ranged(required("clearance", K::Length, "radial clearance c"), kPositive,
                      "a radial clearance"),
               &RingContactDescription::radial_clearance_m),
@@ -681,17 +746,18 @@ std::vector<ElementSchema> buildSchema() {
                     "loss of force elements (the drop) at a time or when a condition is met, "
                     "or a fault of controlled AMBs"});
 
-  schema.push_back(attachable({"perturbation", false, false,
+  schema.push_back(storedIn(attachable({"perturbation", false, false,
                     {bound(ranged(required("time", K::Time, "time of the displacement"),
                                   kNonNegative, "a perturbation time"),
                            &StatePerturbation::time_s),
-                     required("body", K::Reference, "station or race moved"),
+                     boundReference(required("body", K::Reference, "station or race moved"),
+                                    &StatePerturbation::body, {"station", "race"}, "station or race"),
                      bound(optional("dx", K::Length, "0", "displacement along x"),
                            &StatePerturbation::dx_m),
                      bound(optional("dy", K::Length, "0", "displacement along y"),
                            &StatePerturbation::dy_m)},
                     "moves a body's centre at a time without changing its velocity"},
-                              "body"));
+                              "body"), &ModelDescription::perturbations));
 
   schema.push_back(
       {"simulation", false, true,
@@ -727,12 +793,13 @@ std::vector<ElementSchema> buildSchema() {
     ElementSchema amb{
         "controlled_magnetic_bearing", true, false,
         {nameOf<A>(),
-         required("station", K::Reference, "actuator station (the magnets act here)"),
+         boundReference(required("station", K::Reference, "actuator station (the magnets act here)"),
+                        &A::station, {"station"}, "station"),
          ranged(derived("sensor_position", K::Length, "absent: the actuator's position",
                         "axial position of the position sensor on the flexible rotor "
                         "(non-collocation); lumped rotors sense at the actuator's station"),
                 kNonNegative, "an axial position"),
-         housingAttribute("the stator (magnets and sensor)"),
+         housingAttribute("the stator (magnets and sensor)", &A::housing),
          bound(choice("law", keywords(kAmbForceLaws),
                       "force law: linearised ki ic + ks x, or nonlinear (opposed magnet pair)"),
                &A::law, kAmbForceLaws),
@@ -800,7 +867,8 @@ std::vector<ElementSchema> buildSchema() {
   schema.push_back(failing(attachable(
       {"drive", true, false,
        {nameOf<DriveDescription>(),
-        required("station", K::Reference, "station whose spin it drives or brakes"),
+        boundReference(required("station", K::Reference, "station whose spin it drives or brakes"),
+                       &DriveDescription::station, {"station"}, "station"),
         bound(optional("torque", K::Torque, "0",
                        "drive torque T_d about +z (at t = 0 when ramped)"),
               &DriveDescription::torque_N_m),
@@ -835,7 +903,9 @@ std::vector<ElementSchema> buildSchema() {
     using D = BallBearingDescription;
     schema.push_back(failing(
         {"ball_bearing", true, false,
-         {nameOf<D>(), required("race", K::Reference, "the race it carries (its inner race)"),
+         {nameOf<D>(),
+          boundReference(required("race", K::Reference, "the race it carries (its inner race)"),
+                         &D::race, {"race"}, "race"),
           boundByHand(ranged(required("balls", K::Dimensionless, "ball count Z (a whole number)"),
                              ball_count, "a ball count"),
                       &D::ball_count),
@@ -888,10 +958,12 @@ std::vector<ElementSchema> buildSchema() {
                                 "c_v of the viscous friction torque -c_v w on race spin"),
                        kNonNegative),
                 &D::viscous_friction_N_m_s_rad),
-          housingAttribute("the outer race"),
-          derived("outer_race", K::Reference, "absent: the outer race is fixed in the housing",
-                  "<race> that is the outer race, carried by its own race_support (tolerance "
-                  "ring or damper, housing stop); the balls then act between the two races")},
+          housingAttribute("the outer race", &D::housing),
+          boundReference(
+              derived("outer_race", K::Reference, "absent: the outer race is fixed in the housing",
+                      "<race> that is the outer race, carried by its own race_support (tolerance "
+                      "ring or damper, housing stop); the balls then act between the two races"),
+              &D::outer_race, {"race"}, "race")},
          "deep-groove ball bearing carrying a race (its inner race) in the housing: Hertzian "
          "ball contacts, the alternative to a race_support"}));
   }

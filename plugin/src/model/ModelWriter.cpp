@@ -1,8 +1,9 @@
 // The model writer: the inverse of the reader's conversion pass. Each element
 // is written through its declaration in the schema table (ModelSchema.cpp):
-// the attributes bound to description members are written from them
-// generically, as the reader converts them; the rest (references, the
-// attachment to a rotor position, derived values) by hand here. Every
+// the attributes bound to description members, references and the
+// attachment to a rotor position included, are written from them
+// generically, as the reader converts them; the rest (alternative forms,
+// derived values) by hand here. Every
 // attribute must be declared, its kind gives the SI unit written, a choice
 // must be one of its words, and the attributes come out in the table's
 // order, so the file reads like the documentation.
@@ -48,10 +49,13 @@ std::string commentSafe(std::string text) {
   return text;
 }
 
-/// One element's attributes, checked against its declaration.
+/// One element's attributes, checked against its declaration. The model is
+/// the one the element is part of: an attachment is written by what its
+/// station is in it.
 class ElementWriter {
  public:
-  explicit ElementWriter(const std::string& tag) : schema_(findElementSchema(tag)) {
+  ElementWriter(const std::string& tag, const ModelDescription& model)
+      : schema_(findElementSchema(tag)), model_(model) {
     if (!schema_) throw std::logic_error("model writer: the schema has no element <" + tag + ">");
   }
 
@@ -90,20 +94,43 @@ class ElementWriter {
     return *this;
   }
 
+  /// station= (body=) for a lumped station or a race; rotor= and position=
+  /// for a node of the flexible rotor.
+  ElementWriter& attach(const std::string& attribute, const std::string& body) {
+    const int index = model_.stationIndex(body);
+    if (index >= 0) {
+      const StationDescription& station = model_.stations[static_cast<std::size_t>(index)];
+      if (!station.rotor.empty())
+        return text("rotor", station.rotor).number("position", station.position_m);
+      if (model_.hasFlexibleRotor())
+        throw std::invalid_argument("model writer: station '" + body +
+                                    "' is not a node of the flexible rotor; a model with a "
+                                    "flexible rotor has no lumped stations");
+    }
+    return text(attribute, body);
+  }
+
   /// Every attribute bound to a member of Description (ModelSchema.h),
   /// from that member: the writer's part of the declarations.
   template <class Description>
   ElementWriter& bound(const Description& description) {
+    return bound(&description, typeid(Description));
+  }
+
+  /// The same for a description of type `type`.
+  ElementWriter& bound(const void* description, std::type_index type) {
     for (const auto& attribute : schema_->attributes) {
       const AttributeBinding& binding = attribute.binding;
       if (!binding.convertedFromBinding()) continue;
-      if (binding.owner != std::type_index(typeid(Description)))
+      if (binding.owner != type)
         throw std::logic_error("model writer: <" + schema_->name + "> attribute '" + attribute.name +
                                "' is bound to another description");
-      if (isNumericKind(attribute.kind)) {
-        number(attribute.name, binding.get_number(&description));
+      if (binding.reference.form == ReferenceForm::Attachment) {
+        attach(attribute.name, binding.get_word(description));
+      } else if (isNumericKind(attribute.kind)) {
+        number(attribute.name, binding.get_number(description));
       } else {
-        const std::string word = binding.get_word(&description);
+        const std::string word = binding.get_word(description);
         // An optional word without a default (a section's name) is absent when empty.
         if (attribute.required || !attribute.default_value.empty()) text(attribute.name, word);
         else textIfGiven(attribute.name, word);
@@ -161,6 +188,7 @@ class ElementWriter {
   }
 
   const ElementSchema* schema_;
+  const ModelDescription& model_;
   std::map<std::string, std::string> values_;
 };
 
@@ -181,7 +209,7 @@ class ModelXmlWriter {
            << " nodes) again from\n"
               "     them and the positions of the elements on it.";
     out_ << " -->\n";
-    ElementWriter root("rotordrop");
+    ElementWriter root = writerFor("rotordrop");
     root.text("format", std::to_string(kModelFormatVersion)).text("title", model_.title);
     std::ostringstream root_line;
     root.writeTo(root_line, "");
@@ -189,66 +217,65 @@ class ModelXmlWriter {
     opening.replace(opening.rfind("/>"), 2, ">");
     out_ << opening;
 
-    element(ElementWriter("gravity").bound(model_));
+    writeBound("gravity", model_);
     for (const auto& material : model_.materials) writeMaterial(material);
     for (const auto& rotor : model_.rotors) writeRotor(rotor);
     for (const auto& station : model_.stations)
       if (station.rotor.empty()) writeStation(station);
     for (const auto& shaft : model_.shaft_couplings) writeShaft(shaft);
-    for (const auto& race : model_.races) writeRace(race);
-    for (const auto& housing : model_.housings) writeHousing(housing);
-    for (const auto& mount : model_.mounts) writeMount(mount);
-    for (const auto& bearing : model_.magnetic_bearings) writeMagnetic(bearing);
-    for (const auto& bearing : model_.fluid_film_bearings) writeFluidFilm(bearing);
+    for (const char* tag : {"race", "housing", "mount", "magnetic_bearing", "fluid_film_bearing"})
+      writeStored(tag);
     for (const auto& support : model_.race_supports) writeRaceSupport(support);
     for (const auto& bearing : model_.ball_bearings) writeBallBearing(bearing);
     for (const auto& contact : model_.ring_contacts) writeRingContact(contact);
     for (const auto& amb : model_.controlled_magnetic_bearings) writeControlledMagnetic(amb);
     for (const auto& failure : model_.failures) writeFailure(failure);
-    for (const auto& perturbation : model_.perturbations) writePerturbation(perturbation);
+    writeStored("perturbation");
     for (const auto& drive : model_.drives) writeDrive(drive);
-    writeSimulation(model_.simulation);
+    writeBound("simulation", model_.simulation);
     out_ << "</rotordrop>\n";
   }
 
  private:
   void element(const ElementWriter& writer) { writer.writeTo(out_, "  "); }
 
-  /// station= (body=) for a lumped station or a race; rotor= and position=
-  /// for a node of the flexible rotor.
-  void attach(ElementWriter& writer, const std::string& attribute, const std::string& body) const {
-    const int index = model_.stationIndex(body);
-    if (index >= 0) {
-      const StationDescription& station = model_.stations[static_cast<std::size_t>(index)];
-      if (!station.rotor.empty()) {
-        writer.text("rotor", station.rotor).number("position", station.position_m);
-        return;
-      }
-      if (model_.hasFlexibleRotor())
-        throw std::invalid_argument("model writer: station '" + body +
-                                    "' is not a node of the flexible rotor; a model with a "
-                                    "flexible rotor has no lumped stations");
-    }
-    writer.text(attribute, body);
+  ElementWriter writerFor(const std::string& tag) const { return ElementWriter(tag, model_); }
+
+  /// An element that is its declaration and nothing else: every attribute
+  /// bound.
+  template <class Description>
+  void writeBound(const std::string& tag, const Description& description) {
+    element(writerFor(tag).bound(description));
+  }
+
+  /// Every element of a kind that is its declaration, from where the schema
+  /// says the model keeps it (ElementStorage), in the model's order.
+  void writeStored(const std::string& tag) {
+    const ElementSchema* schema = findElementSchema(tag);
+    if (!schema || !schema->storage.declared())
+      throw std::logic_error("model writer: <" + tag + "> has no storage declared in the schema");
+    const ElementStorage& storage = schema->storage;
+    for (std::size_t i = 0; i < storage.count(model_); ++i)
+      element(writerFor(tag).bound(storage.item(model_, i), storage.description));
   }
 
   void writeMaterial(const MaterialDescription& material) {
     // G, whether it was given or derived from Poisson's ratio.
-    element(ElementWriter("material").bound(material).number("shear_modulus", material.shear_modulus_Pa));
+    element(writerFor("material").bound(material).number("shear_modulus", material.shear_modulus_Pa));
   }
 
   void writeRotor(const RotorDescription& rotor) {
-    element(ElementWriter("rotor").bound(rotor));
+    element(writerFor("rotor").bound(rotor));
     // File order is axial order.
     for (const auto& section : rotor.sections)
-      element(ElementWriter("section")
+      element(writerFor("section")
                   .bound(section)
                   .text("rotor", rotor.name)
                   .text("material", section.material)
                   .number("elements", section.min_elements));
     for (const auto& disk : rotor.disks)
       // The mass form, also for a disk given by its geometry.
-      element(ElementWriter("disk")
+      element(writerFor("disk")
                   .bound(disk)
                   .text("rotor", rotor.name)
                   .number("mass", disk.mass_kg)
@@ -260,35 +287,16 @@ class ModelXmlWriter {
     if (station.unbalance_phase_rad != 0)
       throw std::invalid_argument("model writer: lumped station '" + station.name +
                                   "' has an unbalance phase, which the format has only for disks");
-    element(ElementWriter("station").bound(station));
+    writeBound("station", station);
   }
 
   void writeShaft(const ShaftCouplingDescription& shaft) {
-    element(ElementWriter("shaft").bound(shaft).names("stations", shaft.stations));
-  }
-
-  void writeRace(const RaceDescription& race) {
-    element(ElementWriter("race").bound(race));
-  }
-
-  void writeHousing(const HousingDescription& housing) {
-    element(ElementWriter("housing").bound(housing));
-  }
-
-  void writeMount(const MountDescription& mount) {
-    element(ElementWriter("mount").bound(mount).text("housing", mount.housing));
-  }
-
-  void writeMagnetic(const MagneticBearingDescription& bearing) {
-    ElementWriter writer("magnetic_bearing");
-    attach(writer.bound(bearing), "station", bearing.station);
-    writer.textIfGiven("housing", bearing.housing);
-    element(writer);
+    element(writerFor("shaft").bound(shaft).names("stations", shaft.stations));
   }
 
   void writeControlledMagnetic(const ControlledMagneticBearingDescription& amb) {
-    ElementWriter writer("controlled_magnetic_bearing");
-    attach(writer.bound(amb), "station", amb.station);
+    ElementWriter writer = writerFor("controlled_magnetic_bearing");
+    writer.bound(amb);
     if (amb.sensor_station != amb.station) {
       const int sensor = model_.stationIndex(amb.sensor_station);
       if (sensor < 0)
@@ -296,7 +304,6 @@ class ModelXmlWriter {
                                     "' names unknown sensor station '" + amb.sensor_station + "'");
       writer.number("sensor_position", model_.stations[static_cast<std::size_t>(sensor)].position_m);
     }
-    writer.textIfGiven("housing", amb.housing);
     // The form the law reads; the reader derives the other two from it.
     if (amb.law == AmbForceLaw::Linearised)
       writer.number("current_stiffness", amb.current_stiffness_N_A)
@@ -312,16 +319,9 @@ class ModelXmlWriter {
     element(writer);
   }
 
-  void writeFluidFilm(const FluidFilmBearingDescription& bearing) {
-    ElementWriter writer("fluid_film_bearing");
-    attach(writer.bound(bearing), "station", bearing.station);
-    writer.textIfGiven("housing", bearing.housing);
-    element(writer);
-  }
-
   void writeRaceSupport(const RaceSupportDescription& support) {
-    ElementWriter writer("race_support");
-    writer.bound(support).text("race", support.race).textIfGiven("housing", support.housing);
+    ElementWriter writer = writerFor("race_support");
+    writer.bound(support);
     // 0 is what the reader derives when there is no ring contact to take
     // the radius from (and the drag is off); the format has no way to
     // write it, since a written drag_radius must be > 0.
@@ -331,23 +331,16 @@ class ModelXmlWriter {
   }
 
   void writeBallBearing(const BallBearingDescription& bearing) {
-    ElementWriter writer("ball_bearing");
-    writer.bound(bearing)
-        .text("race", bearing.race)
-        .textIfGiven("housing", bearing.housing)
-        .textIfGiven("outer_race", bearing.outer_race)
-        .number("balls", bearing.ball_count);
+    ElementWriter writer = writerFor("ball_bearing");
+    writer.bound(bearing).number("balls", bearing.ball_count);
     // 0 when there is no ring contact to take it from (and no friction).
     if (bearing.bore_diameter_m != 0) writer.number("bore_diameter", bearing.bore_diameter_m);
     element(writer);
   }
 
   void writeRingContact(const RingContactDescription& contact) {
-    ElementWriter writer("ring_contact");
-    attach(writer.bound(contact), "station", contact.station);
-    writer.textIfGiven("race", contact.race)
-        .textIfGiven("housing", contact.housing)
-        .number("exponent", contact.hertz_exponent);
+    ElementWriter writer = writerFor("ring_contact");
+    writer.bound(contact).number("exponent", contact.hertz_exponent);
     // Without friction a lone coefficient is unused and may exceed the
     // absent other (read as 0); written together they would have to obey
     // kinetic <= static.
@@ -361,7 +354,7 @@ class ModelXmlWriter {
   /// A scheduled failure by its time; a triggered one by its trigger's
   /// attributes only (the reader refuses the others with it).
   void writeFailure(const FailureEvent& failure) {
-    ElementWriter writer("failure");
+    ElementWriter writer = writerFor("failure");
     // time= or a trigger with its own attributes: the reader rejects a
     // trigger's attributes on a scheduled failure, so neither is bound.
     if (!failure.triggered()) {
@@ -369,8 +362,7 @@ class ModelXmlWriter {
     } else {
       writer.names("elements", failure.elements).text("trigger", keyword(failure.trigger));
       if (failure.trigger == FailureTrigger::Displacement) {
-        attach(writer, "station", failure.station);
-        writer.textIfGiven("housing", failure.housing);
+        writer.attach("station", failure.station).textIfGiven("housing", failure.housing);
       } else {
         writer.text("channel", failure.channel);
       }
@@ -384,22 +376,12 @@ class ModelXmlWriter {
     element(writer);
   }
 
-  void writePerturbation(const StatePerturbation& perturbation) {
-    ElementWriter writer("perturbation");
-    attach(writer.bound(perturbation), "body", perturbation.body);
-    element(writer);
-  }
-
   void writeDrive(const DriveDescription& drive) {
-    ElementWriter writer("drive");
-    attach(writer.bound(drive), "station", drive.station);
+    ElementWriter writer = writerFor("drive");
+    writer.bound(drive);
     // The reader accepts end_torque only with a ramp.
     if (drive.ramp_time_s > 0) writer.number("end_torque", drive.end_torque_N_m);
     element(writer);
-  }
-
-  void writeSimulation(const SimulationSettings& simulation) {
-    element(ElementWriter("simulation").bound(simulation));
   }
 
   const ModelDescription& model_;

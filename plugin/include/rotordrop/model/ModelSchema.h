@@ -7,6 +7,7 @@
 // declared-range checks of descriptions built in code (DeclaredRanges.h) work
 // from its bindings, so none of them can drift apart.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -18,6 +19,8 @@
 #include "rotordrop/model/Quantity.h"
 
 namespace rotordrop {
+
+struct ModelDescription;
 
 /// The model format version this reader understands (<rotordrop format="1">).
 constexpr int kModelFormatVersion = 1;
@@ -68,13 +71,33 @@ struct ValueRange {
   bool unbounded() const { return lower_kind == Bound::None && upper_kind == Bound::None; }
 };
 
+/// How the reader resolves a reference attribute bound to a std::string
+/// member, and how the writer writes it back.
+enum class ReferenceForm {
+  None,       ///< not a reference: a number, a word or a name
+  Plain,      ///< the name of an element with one of the tags (race=, outer_race=)
+  Housing,    ///< a <housing>, which only a model with a flexible rotor may have
+  Attachment, ///< station= (body=), or rotor= with position=: the named body,
+              ///< or the flexible rotor's mesh node at the position
+};
+
+/// What a bound reference may name: the tags of the elements it accepts and
+/// the noun messages call them by ("station or race").
+struct ReferenceBinding {
+  ReferenceForm form = ReferenceForm::None;
+  std::vector<std::string> tags;
+  std::string noun;
+};
+
 /// The member of a description struct (ModelDescription.h,
 /// RotorDescription.h) that an attribute fills: the reader converts the
 /// attribute's value into it and the writer writes it from there, so that an
 /// attribute's name, kind, default, range and field are written once, in its
-/// declaration. Unbound (owner void) are the attributes the reader converts
-/// by hand: references it checks, one of two alternative forms, values
-/// derived from others.
+/// declaration. A bound reference also says what it may name, so that the
+/// reader resolves and checks it from there. Unbound (owner void) are the
+/// attributes the reader converts by hand: one of two alternative forms,
+/// values derived from others, the references of a rotor's parts and of a
+/// failure's trigger.
 struct AttributeBinding {
   std::type_index owner = typeid(void);
   /// Numeric kinds: the member's value in SI.
@@ -93,10 +116,13 @@ struct AttributeBinding {
   /// matters), but the member it fills is still this one: the comparison and
   /// the declared-range checks (DeclaredRanges.h) read it through the binding.
   bool converted_by_hand = false;
+  /// For a reference (QuantityKind::Reference): its form and what it may name.
+  ReferenceBinding reference;
 
   bool bound() const { return owner != std::type_index(typeid(void)); }
   /// Bound and converted and written from the binding.
   bool convertedFromBinding() const { return bound() && !converted_by_hand; }
+  bool isReference() const { return reference.form != ReferenceForm::None; }
 };
 
 struct AttributeSchema {
@@ -122,6 +148,24 @@ struct AttributeSchema {
   bool xml_markup = false;
   std::string doc;
   AttributeBinding binding;
+};
+
+/// Where a ModelDescription keeps the descriptions of an element kind that is
+/// its declaration and nothing else (every attribute bound, no check across
+/// attributes): the reader appends one per element and converts it through
+/// the bindings, and the writer writes each from them (the stations: those
+/// of a lumped rotor; a flexible rotor's are its mesh nodes). Empty (not
+/// declared) for the kinds read and written by hand.
+struct ElementStorage {
+  std::type_index description = typeid(void);
+  /// A default description appended to the kind's list; the element's.
+  std::function<void*(ModelDescription& model)> append;
+  std::function<std::size_t(const ModelDescription& model)> count;
+  std::function<const void*(const ModelDescription& model, std::size_t index)> item;
+  /// Where in the file the description was read (its source_line).
+  std::function<void(void* description, int line)> set_source_line;
+
+  bool declared() const { return static_cast<bool>(append); }
 };
 
 struct ElementSchema {
@@ -152,6 +196,13 @@ struct ElementSchema {
   /// Whether the element belongs to the paper's lumped rotor (<station>,
   /// <shaft>), which a model with a flexible <rotor> cannot have.
   bool lumped_rotor_part = false;
+  /// Whether the element is a body others refer to (station, race,
+  /// housing): the reader converts it first, before the rotor's parts and
+  /// the elements that act on bodies.
+  bool body = false;
+  /// Where its descriptions are kept, when reading and writing it is
+  /// generic.
+  ElementStorage storage;
 
   bool attachable() const { return !attachment_attribute.empty(); }
   const AttributeSchema* attribute(const std::string& attribute_name) const;
