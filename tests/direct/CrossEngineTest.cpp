@@ -154,6 +154,10 @@ TEST(CrossEngine, OtherContactLawsAgreeAtTheFirstImpact) {
       if (option.law != NormalForceLaw::LinearSpringDamper) {
         c.hertz_exponent = 1.5;
         c.contact_stiffness = 5e8 / std::sqrt(5e-6);  // the linear law's force at 5 um
+      }
+      // Each law with its own damping only (the other is refused).
+      if (option.law == NormalForceLaw::HertzHuntCrossley) {
+        c.contact_damping_N_s_m = 0;
         c.hunt_crossley_damping_s_m = 0.2;
       }
     }

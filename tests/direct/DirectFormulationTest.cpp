@@ -242,6 +242,7 @@ TEST(DirectFormulation, RaceSupportDragAndViscousTorque) {
   m.races[0].initial_spin_rad_s = spin;
   auto sup = support("sup", "R", k, 2 * std::sqrt(k * race_mass));  // critical damping
   sup.drag_coefficient = 0.01;
+  sup.drag_radius_m = shaft_radius + clearance;  // the ring radius
   m.race_supports = {sup};
   m.ring_contacts = {contact("c", "S", "R", clearance, 5e8, 200, FrictionLaw::ElasticStickSlip)};
   m.simulation = settings(IntegratorKind::DormandPrinceAdaptive, 0.5, 0.01, 1e-10);

@@ -119,7 +119,7 @@ class RingContactLaw : public ::testing::Test {
     p.contact_stiffness = law == NormalForceLaw::LinearSpringDamper ? 5e8 : 1e11;
     p.hertz_exponent = law == NormalForceLaw::LinearSpringDamper ? 1 : 1.5;
     p.contact_damping_N_s_m = law == NormalForceLaw::HertzHuntCrossley ? 0 : 200;
-    p.hunt_crossley_damping_s_m = 0.2;
+    p.hunt_crossley_damping_s_m = law == NormalForceLaw::HertzHuntCrossley ? 0.2 : 0;
     p.friction_law = FrictionLaw::None;
     return p;
   }

@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "DescriptionLists.h"
+#include "rotordrop/model/DescriptionChecks.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/TransferFunctionController.h"
 #include "rotordrop/model/Quantity.h"
@@ -580,6 +581,37 @@ void requireOwner(const ElementValues& values, const AttributeSchema& attribute,
                            attribute.name + "' is bound to another description");
 }
 
+/// The values a description check (DescriptionChecks.h) quotes, as the file
+/// wrote them (an absent one's default, or its derived value in SI); and,
+/// for derived attributes, where an absent one would have been taken from.
+class WrittenValues : public QuotedValues {
+ public:
+  explicit WrittenValues(const ElementValues& values, std::map<std::string, std::string> sources = {})
+      : values_(values), sources_(std::move(sources)) {}
+
+  std::string value(const std::string& attribute, double value_si) const override {
+    const AttributeSchema* schema = values_.raw().schema->attribute(attribute);
+    if (schema && (values_.has(attribute) || !schema->default_value.empty()))
+      return values_.quantity(attribute).as_written;
+    return quotedSi(value_si, schema && isNumericKind(schema->kind) ? schema->kind
+                                                                     : QuantityKind::Dimensionless);
+  }
+  std::string source(const std::string& attribute) const override {
+    const auto found = sources_.find(attribute);
+    return found == sources_.end() ? "" : found->second;
+  }
+
+  /// Throws the check's problem, if any, at its attribute's line.
+  void require(const std::optional<DescriptionProblem>& problem) const {
+    if (problem)
+      throw values_.error(problem->attribute, "attribute '" + problem->attribute + "' " + problem->message);
+  }
+
+ private:
+  const ElementValues& values_;
+  std::map<std::string, std::string> sources_;
+};
+
 /// Converts every attribute of the element that its declaration binds to a
 /// member of the description (ModelSchema.h: unit, range, choice word,
 /// default) into that member, in the declaration's order; the bound
@@ -831,18 +863,9 @@ class Converter {
       material.shear_modulus_Pa = modulus / (2 * (1 + values.number("poisson_ratio")));
     } else {
       material.shear_modulus_Pa = values.number("shear_modulus");
-      // nu = E / (2 G) - 1 >= 0.5: no isotropic material (its bulk modulus
-      // would be infinite or negative), and the Timoshenko shear
-      // coefficient is computed from this nu.
-      if (!(material.shear_modulus_Pa > modulus / 3))
-        throw values.error(
-            "shear_modulus",
-            "attribute 'shear_modulus' is " + values.quantity("shear_modulus").as_written +
-                ", not above youngs_modulus / 3 = " + formatSi(modulus / 3, "Pa") +
-                " (Poisson's ratio E / (2 G) - 1 would be " +
-                formatSi(modulus / (2 * material.shear_modulus_Pa) - 1, "") +
-                "); expected a shear modulus > youngs_modulus / 3 for an isotropic material");
     }
+    const WrittenValues written(values);
+    written.require(checkMaterial(material, written));
     return material;
   }
 
@@ -873,7 +896,6 @@ class Converter {
     ShaftSectionDescription section;
     section.rotor = reference(values, "rotor", {"rotor"}, "rotor");
     convertValues(values, section);
-    checkBore(values, section.inner_diameter_m, section.outer_diameter_m);
     section.material = reference(values, "material", {"material"}, "material");
     const double elements = values.number("elements");
     if (elements != std::floor(elements))
@@ -881,6 +903,8 @@ class Converter {
                                          "; expected a whole number of beam elements " +
                                          values.rangeText("elements"));
     section.min_elements = static_cast<int>(elements);
+    const WrittenValues written(values);
+    written.require(checkSection(section, written));
     return section;
   }
 
@@ -936,6 +960,8 @@ class Converter {
       disk.polar_inertia_kg_m2 = values.number("polar_inertia");
       disk.diametral_inertia_kg_m2 = values.number("diametral_inertia");
     }
+    const WrittenValues written(values);
+    written.require(checkDisk(disk, written));
     return disk;
   }
 
@@ -1244,11 +1270,8 @@ class Converter {
       amb.position_stiffness_N_m = 4 * amb.magnet_constant_N_m2_A2 * i0 * i0 / (g0 * g0 * g0);
     }
     amb.current_limit_A = values.has("current_limit") ? values.number("current_limit") : i0;
-    if (!linearised && amb.current_limit_A > i0)
-      throw values.error("current_limit",
-                         "attribute 'current_limit' is " + values.quantity("current_limit").as_written +
-                             ", above the bias current; expected at most bias_current with "
-                             "law=\"nonlinear\" (a coil current i0 - ic would reverse)");
+    const WrittenValues written(values);
+    written.require(checkControlledMagneticBearing(amb, written));
     return amb;
   }
 
@@ -1281,27 +1304,10 @@ class Converter {
                                           "' (required with controller=\"transfer_function\"); "
                                           "expected the coefficients of C(s), highest power of s "
                                           "first");
+    // Their form is checked with the rest of the bearing
+    // (checkControlledMagneticBearing).
     amb.numerator = coefficients(values, "numerator");
     amb.denominator = coefficients(values, "denominator");
-    const std::size_t n = amb.denominator.size() - 1, m = amb.numerator.size() - 1;
-    if (amb.denominator.front() == 0)
-      throw values.error("denominator", "attribute 'denominator' starts with 0; expected a_n != 0 "
-                                        "(leave out leading zeros)");
-    if (n > static_cast<std::size_t>(kMaxTransferFunctionOrder))
-      throw values.error("denominator", "attribute 'denominator' is of order " + std::to_string(n) +
-                                            "; expected at most " +
-                                            std::to_string(kMaxTransferFunctionOrder));
-    if (m > n)
-      throw values.error("numerator", "attribute 'numerator' is of order " + std::to_string(m) +
-                                          ", above the denominator's " + std::to_string(n) +
-                                          "; expected a proper C(s) (m <= n)");
-    if (std::all_of(amb.numerator.begin(), amb.numerator.end(), [](double b) { return b == 0; }))
-      throw values.error("numerator", "attribute 'numerator' is all zeros; expected a controller "
-                                      "that acts (C(s) != 0)");
-    if (amb.numerator.back() == 0 && amb.denominator.back() == 0)
-      throw values.error("numerator", "attribute 'numerator' and 'denominator' both end in 0 (a "
-                                      "common factor s); expected C(s) with the factor cancelled "
-                                      "(its state would have no equilibrium)");
   }
 
   /// A list of plain numbers (SI, no unit suffix: the coefficients differ
@@ -1334,28 +1340,8 @@ class Converter {
                                         "<race_support>'s housing");
     convertValues(values, contact);
 
-    const std::string law = keyword(contact.normal_law);
-    if (values.has("exponent")) {
-      const Quantity exponent = values.quantity("exponent");
-      if (law == "linear" && exponent.value_si != 1.0)
-        throw values.error("exponent", "attribute 'exponent' is " + exponent.as_written +
-                                           " but law is linear; expected exponent 1 for the "
-                                           "linear law (or law=\"hertz\" for n != 1)");
-      contact.hertz_exponent = values.number("exponent");
-    } else {
-      contact.hertz_exponent = law == "linear" ? 1.0 : 1.5;
-    }
-    // A coefficient the chosen law ignores is a silent mistake: reject it.
-    if (law == "hunt-crossley" && contact.contact_damping_N_s_m != 0)
-      throw values.error("damping", "attribute 'damping' is " + values.quantity("damping").as_written +
-                                        " but law hunt-crossley does not use it; expected "
-                                        "damping 0 with hunt_crossley_damping for that law");
-    if (law != "hunt-crossley" && contact.hunt_crossley_damping_s_m != 0)
-      throw values.error("hunt_crossley_damping",
-                         "attribute 'hunt_crossley_damping' is " +
-                             values.quantity("hunt_crossley_damping").as_written + " but law is " +
-                             law + "; expected it only with law=\"hunt-crossley\"");
-
+    const bool linear = contact.normal_law == NormalForceLaw::LinearSpringDamper;
+    contact.hertz_exponent = values.has("exponent") ? values.number("exponent") : linear ? 1.0 : 1.5;
     if (contact.friction_law != FrictionLaw::None) {
       for (const char* coefficient : {"static_friction", "kinetic_friction"})
         if (!values.has(coefficient))
@@ -1368,15 +1354,8 @@ class Converter {
       contact.static_friction = values.number("static_friction");
     if (values.has("kinetic_friction"))
       contact.kinetic_friction = values.number("kinetic_friction");
-    // Both laws move the friction limit from mu_s down to mu_d as slip sets
-    // in; with friction="none" a lone coefficient is unused, not wrong.
-    if (values.has("static_friction") && values.has("kinetic_friction") &&
-        contact.kinetic_friction > contact.static_friction)
-      throw values.error("kinetic_friction",
-                         "attribute 'kinetic_friction' is " + values.quantity("kinetic_friction").as_written +
-                             ", greater than static_friction " + trim(values.text("static_friction")) +
-                             "; expected kinetic friction <= static friction");
-    contact.source_line = values.line();
+    const WrittenValues written(values);
+    written.require(checkRingContact(contact, written));
     return contact;
   }
 
@@ -1389,52 +1368,27 @@ class Converter {
     } else {
       const auto contact = std::find_if(model.ring_contacts.begin(), model.ring_contacts.end(),
                                         [&](const RingContactDescription& c) { return c.race == support.race; });
-      if (contact != model.ring_contacts.end()) {
-        support.drag_radius_m = model.ringRadius(*contact);
-      } else if (support.drag_coefficient > 0) {
-        throw values.error("drag_coefficient",
-                           "attribute 'drag_coefficient' is " +
-                               values.quantity("drag_coefficient").as_written +
-                               " but there is no drag_radius and no <ring_contact> on race '" +
-                               support.race + "' to take it from; expected a drag_radius");
-      }
+      if (contact != model.ring_contacts.end()) support.drag_radius_m = model.ringRadius(*contact);
     }
     readHousingStop(values, support);
-    support.source_line = values.line();
+    const WrittenValues written(values, {{"drag_radius", "<ring_contact> on race '" + support.race + "'"}});
+    written.require(checkRaceSupport(support, written));
     return support;
   }
 
   DriveDescription readDrive(const ElementValues& values, const ModelDescription& model) const {
     DriveDescription drive;
     convertBound(values, drive, model);
-    drive.end_torque_N_m = drive.torque_N_m;
-    if (values.has("end_torque")) {
-      if (!(drive.ramp_time_s > 0))
-        throw values.error("end_torque", "attribute 'end_torque' is " +
-                                             values.quantity("end_torque").as_written +
-                                             " but there is no ramp; expected a ramp_time > 0 "
-                                             "with end_torque (or only torque, for a constant "
-                                             "drive)");
-      drive.end_torque_N_m = values.number("end_torque");
-    }
-    drive.source_line = values.line();
+    drive.end_torque_N_m = values.has("end_torque") ? values.number("end_torque") : drive.torque_N_m;
+    const WrittenValues written(values);
+    written.require(checkDrive(drive, written));
     return drive;
   }
 
-  /// The housing stop of a race support: its clearance with its stiffness.
+  /// The housing stop of a race support: its clearance (0 without a stop);
+  /// checkRaceSupport checks it with the stiffness.
   static void readHousingStop(const ElementValues& values, RaceSupportDescription& support) {
     if (values.has("stop_clearance")) support.stop_clearance_m = values.number("stop_clearance");
-    if (support.hasStop() && !values.has("stop_clearance"))
-      throw values.error("stop_stiffness",
-                         "attribute 'stop_stiffness' is " +
-                             values.quantity("stop_stiffness").as_written +
-                             " but there is no stop_clearance; expected the radial travel at "
-                             "which the race meets the stop, stop_clearance " +
-                             values.rangeText("stop_clearance"));
-    if (!support.hasStop() && (values.has("stop_clearance") || support.stop_damping_N_s_m != 0))
-      throw values.error(values.has("stop_clearance") ? "stop_clearance" : "stop_damping",
-                         "gives a housing stop without stop_stiffness; expected stop_stiffness "
-                         "> 0 with stop_clearance (and optionally stop_damping), or none of them");
   }
 
   BallBearingDescription readBallBearing(const ElementValues& values,
@@ -1447,35 +1401,15 @@ class Converter {
                                       "; expected a whole number of balls " +
                                       values.rangeText("balls"));
     bearing.ball_count = static_cast<int>(balls);
-    if (!(bearing.pitch_diameter_m > bearing.ball_diameter_m))
-      throw values.error("pitch_diameter",
-                         "attribute 'pitch_diameter' is " +
-                             values.quantity("pitch_diameter").as_written +
-                             ", not greater than ball_diameter " +
-                             values.quantity("ball_diameter").as_written +
-                             "; expected pitch diameter > ball diameter (the balls sit on a "
-                             "circle around the inner race)");
-    // The balls must fit on the pitch circle: Z D < pi d_m.
-    if (!(bearing.ball_count * bearing.ball_diameter_m < M_PI * bearing.pitch_diameter_m))
-      throw values.error("balls", "attribute 'balls' is " + values.quantity("balls").as_written +
-                                      ", but that many balls of diameter " +
-                                      values.quantity("ball_diameter").as_written +
-                                      " do not fit on the pitch circle; expected Z D < pi d_m");
     if (values.has("bore_diameter")) {
       bearing.bore_diameter_m = values.number("bore_diameter");
     } else {
       const auto contact = std::find_if(model.ring_contacts.begin(), model.ring_contacts.end(),
                                         [&](const RingContactDescription& c) { return c.race == bearing.race; });
-      if (contact != model.ring_contacts.end()) {
-        bearing.bore_diameter_m = 2 * model.ringRadius(*contact);
-      } else if (bearing.friction_coefficient > 0) {
-        throw values.error("friction_coefficient",
-                           "attribute 'friction_coefficient' is " +
-                               values.quantity("friction_coefficient").as_written +
-                               " but there is no bore_diameter and no <ring_contact> on race '" +
-                               bearing.race + "' to take it from; expected a bore_diameter");
-      }
+      if (contact != model.ring_contacts.end()) bearing.bore_diameter_m = 2 * model.ringRadius(*contact);
     }
+    const WrittenValues written(values, {{"bore_diameter", "<ring_contact> on race '" + bearing.race + "'"}});
+    written.require(checkBallBearing(bearing, written));
     if (values.has("outer_race")) readOuterRace(values, model, bearing);
     return bearing;
   }
@@ -1564,6 +1498,8 @@ class Converter {
     for (const auto& name : failure.elements) reference(values, "elements", force_elements, "force element", name);
     checkFailureMode(values, failure);
     readFailureTrigger(values, model, failure);
+    const WrittenValues written(values);
+    written.require(checkFailure(failure, written));
     return failure;
   }
 
@@ -1675,11 +1611,8 @@ class Converter {
   static SimulationSettings readSimulation(const ElementValues& values) {
     SimulationSettings simulation;
     convertValues(values, simulation);
-    if (simulation.output_interval_s > simulation.end_time_s)
-      throw values.error("output_interval",
-                         "attribute 'output_interval' is " + values.quantity("output_interval").as_written +
-                             ", longer than end_time " + values.quantity("end_time").as_written +
-                             "; expected output_interval <= end_time");
+    const WrittenValues written(values);
+    written.require(checkSimulation(simulation, written));
     // A fixed step may be longer than the output interval: the engines
     // interpolate the samples within the steps.
     return simulation;

@@ -1,8 +1,9 @@
 #pragma once
-// The ranges the schema declares (ModelSchema.cpp) applied to descriptions
-// that were built in code instead of read from a file, so that a Simbody
-// element or a direct-engine model made by hand gets the same checks as the
-// reader's: one place says what a valid stiffness is.
+// The ranges the schema declares (ModelSchema.cpp) and the checks between
+// attributes (DescriptionChecks.h) applied to descriptions that were built
+// in code instead of read from a file, so that a Simbody element or a
+// direct-engine model made by hand gets the same checks as the reader's:
+// one place says what a valid stiffness is, one what a consistent contact.
 
 #include <string>
 #include <typeindex>
@@ -17,7 +18,11 @@ struct ModelDescription;
 /// in the attribute's declared range. Throws std::invalid_argument naming the
 /// element, the attribute, the value with its SI unit and the range:
 /// "<magnetic_bearing> 'amb1': stiffness is -5 N/m; expected >= 0 (a stiffness)".
-/// `name` is the element's name for the message (empty for singletons).
+/// Then the description's own checks (checkDescription, DescriptionChecks.h),
+/// worded the same way: "<ring_contact> 'c': kinetic_friction is 0.5,
+/// greater than static_friction 0.3; expected kinetic friction <= static
+/// friction". `name` is the element's name for the message (empty for
+/// singletons).
 void requireDeclaredRanges(std::type_index owner, const void* description, const std::string& name);
 
 /// The same for a description whose type is known at compile time.
