@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "MessageNumbers.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/TransferFunctionController.h"
 
@@ -52,21 +53,6 @@ std::string takenFrom(const QuotedValues& quoted, const std::string& attribute) 
   return source.empty() ? "" : " and no " + source + " to take it from";
 }
 
-/// "1e13" (not "1e+13"), "7e10 Pa": derived numbers in messages, 3
-/// significant digits, as the reader writes them.
-std::string threeDigits(double value, const std::string& unit) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  std::string text = buffer;
-  for (const auto& [noise, clean] : {std::pair{"e+0", "e"}, {"e+", "e"}, {"e-0", "e-"}}) {
-    const auto at = text.find(noise);
-    if (at != std::string::npos) {
-      text.replace(at, std::string(noise).size(), clean);
-      break;
-    }
-  }
-  return unit.empty() ? text : text + " " + unit;
-}
 
 }  // namespace
 
@@ -190,9 +176,9 @@ Problem checkMaterial(const MaterialDescription& material, const QuotedValues& q
   if (!(shear > modulus / 3))
     return DescriptionProblem{"shear_modulus",
                               "is " + quoted.value("shear_modulus", shear) +
-                                  ", not above youngs_modulus / 3 = " + threeDigits(modulus / 3, "Pa") +
+                                  ", not above youngs_modulus / 3 = " + detail::formatSi(modulus / 3, "Pa") +
                                   " (Poisson's ratio E / (2 G) - 1 would be " +
-                                  threeDigits(modulus / (2 * shear) - 1, "") +
+                                  detail::formatSi(modulus / (2 * shear) - 1, "") +
                                   "); expected a shear modulus > youngs_modulus / 3 for an "
                                   "isotropic material"};
   return std::nullopt;

@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "DescriptionLists.h"
+#include "MessageNumbers.h"
 #include "rotordrop/model/DescriptionChecks.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/TransferFunctionController.h"
@@ -60,20 +61,7 @@ const std::string kSizeLimitText =
 const std::string kFileExpectation = "a regular XML file of " + kSizeLimitText;
 constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
 
-/// "1e13" (not "1e+13"), "1e-9 s", "3.43 GiB": numbers in messages, 3 significant digits.
-std::string formatSi(double value, const std::string& unit) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  std::string text = buffer;
-  for (const auto& [noise, clean] : {std::pair{"e+0", "e"}, {"e+", "e"}, {"e-0", "e-"}}) {
-    const auto at = text.find(noise);
-    if (at != std::string::npos) {
-      text.replace(at, std::string(noise).size(), clean);
-      break;
-    }
-  }
-  return unit.empty() ? text : text + " " + unit;
-}
+using detail::formatSi;
 
 std::string trim(const std::string& text) {
   const auto first = text.find_first_not_of(" \t\r\n");
