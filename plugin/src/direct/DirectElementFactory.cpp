@@ -6,6 +6,34 @@
 
 namespace rotordrop::direct {
 
+// One maker per law, each defined in its element's file and called only here.
+std::unique_ptr<DirectElement> makeFluidFilmBearing(const ElementSetUp& setup,
+                                                    const FluidFilmBearingDescription& bearing);
+std::unique_ptr<DirectElement> makeMagneticBearing(const ElementSetUp& setup,
+                                                   const MagneticBearingDescription& bearing);
+std::unique_ptr<DirectElement> makeShaftCoupling(const ElementSetUp& setup,
+                                                 const ShaftCouplingDescription& coupling);
+std::unique_ptr<DirectElement> makeRaceSupport(const ElementSetUp& setup,
+                                               const RaceSupportDescription& support);
+std::unique_ptr<RingContactElement> makeRingContact(const ElementSetUp& setup,
+                                                    const RingContactDescription& contact);
+std::unique_ptr<DirectElement> makeMount(const ElementSetUp& setup, const MountDescription& mount);
+std::unique_ptr<DirectElement> makeControlledMagneticBearing(
+    const ElementSetUp& setup, const ControlledMagneticBearingDescription& bearing);
+std::unique_ptr<DirectElement> makeDrive(const ElementSetUp& setup, const DriveDescription& drive);
+/// The dissipation channels of a race support and of a ring contact
+/// (SimulationSettings::dissipation_channels), elements without force.
+std::unique_ptr<DirectElement> makeRaceSupportDissipation(const DirectElement& support);
+std::unique_ptr<DirectElement> makeRingContactDissipation(const RingContactElement& contact);
+std::unique_ptr<DirectElement> makeBallBearing(const ElementSetUp& setup,
+                                               const BallBearingDescription& bearing);
+/// The dissipation channel of a ball bearing (friction_power), an element
+/// without force.
+std::unique_ptr<DirectElement> makeBallBearingDissipation(const DirectElement& bearing);
+/// The housing stop of a support with one (RaceSupportDescription::hasStop).
+std::unique_ptr<DirectElement> makeHousingStop(const ElementSetUp& setup,
+                                               const RaceSupportDescription& support);
+
 int ElementSetUp::station(const std::string& name, const std::string& element) const {
   const int station = model_.stationIndex(name);
   if (station >= 0) return station;

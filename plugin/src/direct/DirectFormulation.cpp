@@ -390,12 +390,12 @@ EnergyBreakdown DirectFormulation::energy(const Eigen::VectorXd& y) const {
       for (int i = 0; i < 4; ++i) out.gravity_J -= consistent_gravity_[4 * k + i] * lateral[i];
     }
   }
-  for (const auto& b : beams_) {
-    const auto d = beamCoordinates(b, y, false);
-    out.elastic_J += 0.5 * d.dot(b.stiffness * d);
-    const double twist = y[positionOffset(b.node_a) + 2] - y[positionOffset(b.node_a + 1) + 2];
-    out.elastic_J += 0.5 * b.torsional_stiffness * twist * twist;
-  }
+  if (shaft_)
+    for (const ShaftBeamElement& beam : shaft_->elements()) {
+      const BeamElasticEnergy e = beam.elasticEnergy(beamCoordinates(beam, y));
+      out.elastic_J += e.bending_J;
+      out.elastic_J += e.torsion_J;
+    }
   for (int h = 0; h < housingCount(); ++h)
     out.gravity_J -= housings_[h].mass_kg *
                      (gx_ * y[housingOffset(h)] + gy_ * y[housingOffset(h) + 1]);
@@ -452,7 +452,7 @@ DirectFormulation::KineticEnergyAndPower DirectFormulation::kineticTerms(
         rates.segment<2>(4 * k) = rate.segment<2>(velocityOffset(k));
         rates.segment<2>(4 * k + 2) = rate.segment<2>(tiltRateOffset(k));
       }
-      lateral_product_.noalias() = consistent_mass_matrix_ * rates;
+      lateral_product_.noalias() = shaft_->mass() * rates;
       const Eigen::VectorXd& accelerations = lateral_product_;
       for (int k = 0; k < node_count_; ++k)
         power_W += y.segment<2>(velocityOffset(k)).dot(accelerations.segment<2>(4 * k)) +
@@ -502,7 +502,7 @@ DirectFormulation::KineticEnergyAndPower DirectFormulation::kineticTerms(
       lateral_scratch_.segment<2>(4 * k) = y.segment<2>(velocityOffset(k));
       lateral_scratch_.segment<2>(4 * k + 2) = y.segment<2>(tiltRateOffset(k));
     }
-    kinetic_J += 0.5 * lateral_scratch_.dot(consistent_mass_matrix_ * lateral_scratch_);
+    kinetic_J += 0.5 * lateral_scratch_.dot(shaft_->mass() * lateral_scratch_);
   } else {
     for (int k = 0; k < node_count_; ++k)
       kinetic_J += 0.5 * node_diametral_inertia_[k] * y.segment<2>(tiltRateOffset(k)).squaredNorm();
@@ -571,49 +571,31 @@ void DirectFormulation::setUpFlexibleRotor(const ModelDescription& model) {
       throw std::invalid_argument("direct formulation: node " + std::to_string(k) + " of rotor '" +
                                   rotor.name + "' has no diametral inertia");
   }
+  // The beam elements and the shaft's matrices, once for the forces, the
+  // consistent mass and the modal reduction.
+  shaft_.emplace(rotor, mesh, rotor.mass);
   const int n4 = 4 * node_count_;
   if (consistent_mass_) {
-    consistent_mass_matrix_ = Eigen::MatrixXd::Zero(n4, n4);
     consistent_gravity_ = Eigen::VectorXd::Zero(n4);
     disk_gyroscopic_.assign(node_count_, NodeMatrix::Zero());
-  }
-  for (const auto& element : mesh.elements) {
-    const BeamElementMatrices matrices = timoshenkoBeamMatrices(element.length_m, element.properties);
-    const double beta = element.properties.stiffness_damping_s;
-    Beam beam;
-    beam.node_a = element.node_a;
-    beam.stiffness = matrices.stiffness;
-    beam.damping = beta * matrices.stiffness;
-    beam.gyroscopic = matrices.gyroscopic;
-    beam.torsional_stiffness = matrices.torsional_stiffness_N_m_rad;
-    beam.torsional_damping = beta * matrices.torsional_stiffness_N_m_rad;
-    beams_.push_back(beam);
-    if (consistent_mass_) {
-      consistent_mass_matrix_.block<8, 8>(4 * element.node_a, 4 * element.node_a) += matrices.mass;
+    for (const ShaftBeamElement& beam : shaft_->elements()) {
       // Uniform weight w = rho A g per length: the standard consistent load
       // (w L / 2 on each end, w L^2 / 12 end moments). In the x-z plane the
       // slope is theta_y; in the y-z plane it is -theta_x, hence the signs.
-      const double L = element.length_m;
-      const double w_per_g = element.properties.density_kg_m3 * element.properties.area_m2;
-      const double wx = w_per_g * gx_, wy = w_per_g * gy_;
-      Eigen::Matrix<double, 8, 1> load;
+      const double L = beam.length_m();
+      const double wx = beam.massPerLength_kg_m() * gx_, wy = beam.massPerLength_kg_m() * gy_;
+      ElementVector load;
       load << wx * L / 2, wy * L / 2, -wy * L * L / 12, wx * L * L / 12,  //
           wx * L / 2, wy * L / 2, wy * L * L / 12, -wx * L * L / 12;
-      consistent_gravity_.segment<8>(4 * element.node_a) += load;
+      beam.scatterLateral(load, consistent_gravity_);
     }
-  }
-  if (consistent_mass_) {
-    for (int k = 0; k < node_count_; ++k)
-      for (const int d : mesh.nodes[k].disks) {
-        const DiskDescription& disk = rotor.disks[d];
-        const DiskMatrices matrices = rigidDiskMatrices(disk.mass_kg, disk.diametral_inertia_kg_m2,
-                                                        disk.polar_inertia_kg_m2);
-        consistent_mass_matrix_.block<4, 4>(4 * k, 4 * k) += matrices.mass;
-        disk_gyroscopic_[k] += matrices.gyroscopic;
-        consistent_gravity_[4 * k] += disk.mass_kg * gx_;
-        consistent_gravity_[4 * k + 1] += disk.mass_kg * gy_;
-      }
-    consistent_mass_factor_.compute(consistent_mass_matrix_);
+    for (const AssembledDisk& disk : shaft_->disks()) {
+      const double mass_kg = rotor.disks[disk.disk].mass_kg;
+      disk_gyroscopic_[disk.node] += disk.matrices.gyroscopic;
+      consistent_gravity_[4 * disk.node] += mass_kg * gx_;
+      consistent_gravity_[4 * disk.node + 1] += mass_kg * gy_;
+    }
+    consistent_mass_factor_.compute(shaft_->mass());
     if (consistent_mass_factor_.info() != Eigen::Success)
       throw std::invalid_argument("direct formulation: the consistent mass matrix of rotor '" +
                                   rotor.name + "' is not positive definite");
@@ -663,16 +645,16 @@ void DirectFormulation::setUpModalReduction(const ModelDescription& model) {
     if (bodies_[k].eccentricity_m != 0) attach(k);
 
   // Lateral: M and K of the free rotor as derivatives() applies them.
-  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(n4, n4), stiffness = Eigen::MatrixXd::Zero(n4, n4);
+  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(n4, n4);
+  const Eigen::MatrixXd& stiffness = shaft_->stiffness();
   if (consistent_mass_) {
-    mass = consistent_mass_matrix_;
+    mass = shaft_->mass();
   } else {
     for (int k = 0; k < n; ++k) {
       mass(4 * k, 4 * k) = mass(4 * k + 1, 4 * k + 1) = bodies_[k].mass_kg;
       mass(4 * k + 2, 4 * k + 2) = mass(4 * k + 3, 4 * k + 3) = node_diametral_inertia_[k];
     }
   }
-  for (const Beam& b : beams_) stiffness.block<8, 8>(4 * b.node_a, 4 * b.node_a) += b.stiffness;
   int attachment_count = 0;
   for (int k = 0; k < n; ++k) attachment_count += attached[k] ? 1 : 0;
   Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(n4, 2 * attachment_count + 1);
@@ -701,15 +683,9 @@ void DirectFormulation::setUpModalReduction(const ModelDescription& model) {
 
   // Torsion: the node spin angles with their polar inertias and the beams'
   // G J / L; torques act at the attachment nodes.
-  Eigen::MatrixXd polar = Eigen::MatrixXd::Zero(n, n), torsion = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd polar = Eigen::MatrixXd::Zero(n, n);
   for (int k = 0; k < n; ++k) polar(k, k) = bodies_[k].inertia_kg_m2;
-  for (const Beam& b : beams_) {
-    const int a = b.node_a;
-    torsion(a, a) += b.torsional_stiffness;
-    torsion(a + 1, a + 1) += b.torsional_stiffness;
-    torsion(a, a + 1) -= b.torsional_stiffness;
-    torsion(a + 1, a) -= b.torsional_stiffness;
-  }
+  const Eigen::MatrixXd& torsion = shaft_->torsionalStiffness();
   Eigen::MatrixXd torques = Eigen::MatrixXd::Zero(n, attachment_count);
   column = 0;
   for (int k = 0; k < n; ++k)
@@ -774,38 +750,32 @@ void DirectFormulation::reducedAccelerations(const Eigen::VectorXd& y, Eigen::Ve
   }
 }
 
-Eigen::Matrix<double, 8, 1> DirectFormulation::beamCoordinates(const Beam& b,
-                                                               const Eigen::VectorXd& y,
-                                                               bool rates) const {
-  Eigen::Matrix<double, 8, 1> d;
+BeamCoordinates DirectFormulation::beamCoordinates(const ShaftBeamElement& beam,
+                                                   const Eigen::VectorXd& y) const {
+  BeamCoordinates q;
   for (int end = 0; end < 2; ++end) {
-    const int node = b.node_a + end;
-    const Eigen::Index lateral = rates ? velocityOffset(node) : positionOffset(node);
-    const Eigen::Index tilt = rates ? tiltRateOffset(node) : tiltOffset(node);
-    d.segment<2>(4 * end) = y.segment<2>(lateral);
-    d.segment<2>(4 * end + 2) = y.segment<2>(tilt);
+    const int node = beam.dofMap().node(end);
+    const int first = kDofsPerNode * end;
+    q.lateral.segment<2>(first + kDofX) = y.segment<2>(positionOffset(node));
+    q.lateral.segment<2>(first + kDofThetaX) = y.segment<2>(tiltOffset(node));
+    q.lateral_rate.segment<2>(first + kDofX) = y.segment<2>(velocityOffset(node));
+    q.lateral_rate.segment<2>(first + kDofThetaX) = y.segment<2>(tiltRateOffset(node));
+    q.spin_angle[end] = y[positionOffset(node) + 2];
+    q.spin_rate[end] = y[velocityOffset(node) + 2];
   }
-  return d;
+  return q;
 }
 
 void DirectFormulation::addBeamForces(const Eigen::VectorXd& y) const {
   tilt_force_.setZero();
-  for (const Beam& b : beams_) {
-    const int a = b.node_a, e = b.node_a + 1;
-    const Eigen::Matrix<double, 8, 1> d = beamCoordinates(b, y, false);
-    const Eigen::Matrix<double, 8, 1> rate = beamCoordinates(b, y, true);
-    Eigen::Matrix<double, 8, 1> f = -(b.stiffness * d) - b.damping * rate;
-    if (consistent_mass_) {
-      const double spin = 0.5 * (y[velocityOffset(a) + 2] + y[velocityOffset(e) + 2]);
-      f -= spin * (b.gyroscopic * rate);
-    }
-    const double torque_a =
-        -b.torsional_stiffness * (y[positionOffset(a) + 2] - y[positionOffset(e) + 2]) -
-        b.torsional_damping * (y[velocityOffset(a) + 2] - y[velocityOffset(e) + 2]);
-    addGeneralizedForce(a, f[0], f[1], torque_a);
-    addGeneralizedForce(e, f[4], f[5], -torque_a);
-    tilt_force_.segment<2>(2 * a) += f.segment<2>(2);
-    tilt_force_.segment<2>(2 * e) += f.segment<2>(6);
+  for (const ShaftBeamElement& beam : shaft_->elements()) {
+    const BeamForce f = beam.generalizedForce(beamCoordinates(beam, y));
+    const int a = beam.dofMap().node_a, b = beam.dofMap().node_b;
+    addGeneralizedForce(a, f.lateral[kDofX], f.lateral[kDofY], f.torque[0]);
+    addGeneralizedForce(b, f.lateral[kDofsPerNode + kDofX], f.lateral[kDofsPerNode + kDofY],
+                        f.torque[1]);
+    tilt_force_.segment<2>(2 * a) += f.lateral.segment<2>(kDofThetaX);
+    tilt_force_.segment<2>(2 * b) += f.lateral.segment<2>(kDofsPerNode + kDofThetaX);
   }
   // Gyroscopic moments of the spinning node bodies (lumped) or of the disks
   // (consistent; the shaft's are in the beams): for a body of polar inertia

@@ -44,38 +44,18 @@ RotorLinearModel::RotorLinearModel(const RotorDescription& rotor, const RotorMes
   const bool lumped = mass_discretisation == MassDiscretisation::Lumped;
 
   for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
-    const auto& element = mesh.elements[e];
-    if (element.node_b != element.node_a + 1 || element.node_a < 0 ||
-        element.node_b >= node_count_)
-      throw std::invalid_argument("rotor mesh element " + std::to_string(e) +
-                                  " does not join two consecutive nodes");
-    AssembledBeamElement placed;
-    placed.mesh_element = static_cast<int>(e);
-    placed.node_a = element.node_a;
-    placed.first_dof = lateralDof(element.node_a, 0);
-    placed.length_m = element.length_m;
-    placed.mass_per_length_kg_m = element.properties.density_kg_m3 * element.properties.area_m2;
-    placed.stiffness_damping_s = element.properties.stiffness_damping_s;
-    placed.matrices = timoshenkoBeamMatrices(element.length_m, element.properties);
-    placed.mass = lumped ? placed.matrices.lumped_mass : placed.matrices.mass;
-    placed.gyroscopic = lumped ? placed.matrices.lumped_gyroscopic : placed.matrices.gyroscopic;
-
-    const int d = placed.first_dof;
-    system_.mass.block<8, 8>(d, d) += placed.mass;
-    system_.gyroscopic.block<8, 8>(d, d) += placed.gyroscopic;
-    system_.stiffness.block<8, 8>(d, d) += placed.matrices.stiffness;
-    system_.damping.block<8, 8>(d, d) += placed.stiffness_damping_s * placed.matrices.stiffness;
-
-    const int a = element.node_a, b = element.node_b;
-    const double kt = placed.matrices.torsional_stiffness_N_m_rad;
-    torsional_stiffness_(a, a) += kt;
-    torsional_stiffness_(b, b) += kt;
-    torsional_stiffness_(a, b) -= kt;
-    torsional_stiffness_(b, a) -= kt;
-    torsional_inertia_(a) += placed.matrices.lumped_torsional_inertia_kg_m2;
-    torsional_inertia_(b) += placed.matrices.lumped_torsional_inertia_kg_m2;
-    if (!lumped) torsional_mass_.block<2, 2>(a, a) += placed.matrices.torsional_mass;
-    elements_.push_back(placed);
+    const ShaftBeamElement beam(mesh.elements[e], static_cast<int>(e), node_count_,
+                                mass_discretisation);
+    beam.scatterLateral(beam.mass(), system_.mass);
+    beam.scatterLateral(beam.gyroscopic(), system_.gyroscopic);
+    beam.scatterLateral(beam.stiffness(), system_.stiffness);
+    beam.scatterLateral(beam.damping(), system_.damping);
+    beam.scatterTorsional(beam.torsionalStiffness(), torsional_stiffness_);
+    for (int end = 0; end < 2; ++end)
+      torsional_inertia_(beam.dofMap().torsional(end)) +=
+          beam.matrices().lumped_torsional_inertia_kg_m2;
+    if (!lumped) beam.scatterTorsional(beam.matrices().torsional_mass, torsional_mass_);
+    elements_.push_back(beam);
   }
 
   for (int node = 0; node < node_count_; ++node)
@@ -99,15 +79,16 @@ Eigen::VectorXd RotorLinearModel::gravityLoad(double gravity_x_m_s2, double grav
   for (const auto& element : elements_) {
     // The lumped model's weight is its diagonal mass times g, node by node.
     if (mass_discretisation_ == MassDiscretisation::Lumped) {
-      for (const int node : {0, 4}) {
-        load(element.first_dof + node + kDofX) += element.mass(node, node) * gravity_x_m_s2;
-        load(element.first_dof + node + kDofY) += element.mass(node, node) * gravity_y_m_s2;
+      for (const int first : {0, kDofsPerNode}) {
+        const int node = element.dofMap().node(first / kDofsPerNode);
+        load(lateralDof(node, kDofX)) += element.mass()(first, first) * gravity_x_m_s2;
+        load(lateralDof(node, kDofY)) += element.mass()(first, first) * gravity_y_m_s2;
       }
     } else {
-      const double mass_per_length = element.mass_per_length_kg_m;
-      load.segment<8>(element.first_dof) +=
-          uniformLoadVector(element.length_m, mass_per_length * gravity_x_m_s2,
-                            mass_per_length * gravity_y_m_s2);
+      const double mass_per_length = element.massPerLength_kg_m();
+      element.scatterLateral(uniformLoadVector(element.length_m(), mass_per_length * gravity_x_m_s2,
+                                               mass_per_length * gravity_y_m_s2),
+                             load);
     }
   }
   for (const auto& disk : disks_) {
@@ -124,9 +105,10 @@ void RotorLinearModel::addGyroscopicForce(const Eigen::VectorXd& node_spin_rad_s
       generalised_force.size() != dofCount())
     throw std::invalid_argument("addGyroscopicForce: vector sizes do not match the rotor");
   for (const auto& element : elements_) {
-    const double spin = (node_spin_rad_s(element.node_a) + node_spin_rad_s(element.node_a + 1)) / 2;
-    generalised_force.segment<8>(element.first_dof).noalias() -=
-        spin * element.gyroscopic * velocity.segment<8>(element.first_dof);
+    const BeamDofMap& dofs = element.dofMap();
+    const double spin = (node_spin_rad_s(dofs.node_a) + node_spin_rad_s(dofs.node_b)) / 2;
+    const ElementVector force = -(spin * element.gyroscopic() * element.gatherLateral(velocity));
+    element.scatterLateral(force, generalised_force);
   }
   for (const auto& disk : disks_) {
     const int d = lateralDof(disk.node, 0);

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,8 @@
 
 #include "rotordrop/direct/ContactEvaluation.h"
 #include "rotordrop/direct/DirectElement.h"
+#include "rotordrop/direct/RotorLinearModel.h"
+#include "rotordrop/direct/ShaftBeamElement.h"
 #include "rotordrop/direct/TimoshenkoBeamElement.h"
 
 #include "rotordrop/model/ModelDescription.h"
@@ -54,7 +57,8 @@ struct EnergyBreakdown {
 /// states, the small tilts of its nodes (its stations, in node order):
 ///   [ ... z | (theta_x, theta_y)_0 .. _{n-1} | their rates ]
 /// and Timoshenko beam elements between consecutive nodes (bending in both
-/// planes with shear, torsion on the spin angles, material damping beta K),
+/// planes with shear, torsion on the spin angles, material damping beta K;
+/// ShaftBeamElement.h, held and assembled by the rotor's RotorLinearModel),
 /// written as the standard finite-element rotordynamics equations
 ///   M qdd + (C + Omega G) qd + K q = f(q, qd)
 /// on each node's (x, y, theta_x, theta_y). With the rotor's "lumped" mass
@@ -79,8 +83,9 @@ struct EnergyBreakdown {
 /// The force elements (bearings, couplings, supports, contacts, mounts) are
 /// DirectElement objects (DirectElement.h) built by one factory; this class
 /// is their assembler: bodies, state layout, mass and inertia, the force
-/// accumulators, the one loop over the elements, failures by name, and the
-/// Timoshenko beams, gravity and unbalance of the rotor.
+/// accumulators, the one loop over the elements, failures by name, the
+/// loop over the shaft's beam elements (which give their own forces, energy
+/// and matrices), and the gravity and unbalance of the rotor.
 ///
 /// Failure flags are part of the formulation (not of the time argument): the
 /// integration driver ends an interval at each failure time and calls
@@ -245,11 +250,6 @@ class DirectFormulation {
     double initial_spin_rad_s;
     double unbalance_phase_rad = 0;
   };
-  struct Beam {
-    int node_a;  // node b = node_a + 1; nodes are bodies 0 .. n-1
-    ElementMatrix stiffness, damping, gyroscopic;  // gyroscopic: consistent mass only
-    double torsional_stiffness, torsional_damping;
-  };
   struct Housing {
     std::string name;
     double mass_kg, diametral_inertia_kg_m2, position_m;
@@ -276,9 +276,9 @@ class DirectFormulation {
   void setUpModalReduction(const ModelDescription& model);
   /// The node accelerations of the reduced rotor (spin, lateral and tilt).
   void reducedAccelerations(const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const;
-  /// The 8 lateral coordinates (or, with rates = true, their rates) of beam b.
-  Eigen::Matrix<double, 8, 1> beamCoordinates(const Beam& b, const Eigen::VectorXd& y,
-                                              bool rates) const;
+  /// A shaft element's coordinates in y, through its DOF map (nodes are
+  /// bodies 0 .. n-1, their tilts at tiltOffset).
+  BeamCoordinates beamCoordinates(const ShaftBeamElement& beam, const Eigen::VectorXd& y) const;
 
   int station_count_ = 0;
   int body_count_ = 0;
@@ -312,9 +312,10 @@ class DirectFormulation {
   bool start_at_equilibrium_ = false;
   double rotor_length_m_ = 1;
   std::vector<double> node_diametral_inertia_;
-  std::vector<Beam> beams_;
-  Eigen::MatrixXd consistent_mass_matrix_;           // 4n x 4n, consistent only
-  Eigen::LLT<Eigen::MatrixXd> consistent_mass_factor_;
+  // The shaft: its beam elements and its assembled M (the consistent mass,
+  // with the disks), K and torsion stiffness, built once from the mesh.
+  std::optional<RotorLinearModel> shaft_;
+  Eigen::LLT<Eigen::MatrixXd> consistent_mass_factor_;  // of shaft_->mass(), consistent only
   Eigen::VectorXd consistent_gravity_;               // 4n, consistent only
   std::vector<NodeMatrix> disk_gyroscopic_;          // per node, consistent only
   mutable Eigen::VectorXd tilt_force_;               // 2n: moments about x and y

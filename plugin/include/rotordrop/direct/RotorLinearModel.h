@@ -1,28 +1,26 @@
 #pragma once
 // The assembled linear lateral model of a flexible rotor for the direct
-// engine: global M, C, G, K of its Timoshenko elements and rigid disks
-// (TimoshenkoBeamElement.h), the torsion (spin-angle) matrices, gravity loads,
-// and linear bearing coefficients for modal analysis (ModalAnalysis.h).
+// engine: global M, C, G, K of its shaft elements (ShaftBeamElement.h, each
+// scattered through its DOF map) and rigid disks (TimoshenkoBeamElement.h),
+// the torsion (spin-angle) matrices, gravity loads, and linear bearing
+// coefficients for modal analysis (ModalAnalysis.h). The direct formulation
+// holds one of these for its flexible rotor and sums the same elements'
+// forces, so the shaft is built and assembled once.
 //
 // Global DOFs: node k owns 4k .. 4k+3 = (x, y, theta_x, theta_y) in the
-// housing frame (dx/dz = theta_y, dy/dz = -theta_x). Equations of motion:
+// housing frame (dx/dz = theta_y, dy/dz = -theta_x), lateralDof() in
+// ShaftBeamElement.h. Equations of motion:
 //   M qdd + (C + Omega G) qd + K q = f.
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "rotordrop/direct/ShaftBeamElement.h"
 #include "rotordrop/direct/TimoshenkoBeamElement.h"
 #include "rotordrop/model/RotorDescription.h"
 #include "rotordrop/model/RotorMesh.h"
 
 namespace rotordrop::direct {
-
-/// Position of a lateral DOF within its node's four.
-enum LateralDof : int { kDofX = 0, kDofY = 1, kDofThetaX = 2, kDofThetaY = 3 };
-constexpr int kDofsPerNode = 4;
-
-/// Global index of DOF `which` of node `node`.
-constexpr int lateralDof(int node, int which) { return kDofsPerNode * node + which; }
 
 /// The global linear system M qdd + (C + Omega G) qd + K q = f.
 struct RotorLinearSystem {
@@ -50,22 +48,6 @@ struct LinearBearingCoefficients {
 void addLinearBearing(RotorLinearSystem& system, int node,
                       const LinearBearingCoefficients& bearing);
 
-/// One beam element placed in the global system: its DOFs are
-/// first_dof .. first_dof + 7 (node_a's four, then node_b's four).
-struct AssembledBeamElement {
-  int mesh_element = 0;  // index into RotorMesh::elements
-  int node_a = 0;
-  int first_dof = 0;
-  double length_m = 0;
-  double mass_per_length_kg_m = 0;  // rho A
-  double stiffness_damping_s = 0;
-  BeamElementMatrices matrices;  // all of the element's matrices
-  /// The mass and gyroscopic matrices the model assembled (lumped or
-  /// consistent, per its MassDiscretisation).
-  ElementMatrix mass;
-  ElementMatrix gyroscopic;
-};
-
 /// One rigid disk placed at a node.
 struct AssembledDisk {
   int disk = 0;  // index into RotorDescription::disks
@@ -86,15 +68,16 @@ class RotorLinearModel {
   int dofCount() const { return kDofsPerNode * node_count_; }
   MassDiscretisation massDiscretisation() const { return mass_discretisation_; }
 
-  /// M, C (sum of each element's stiffness_damping_s times its K), G, K of
-  /// the free rotor (no bearings).
+  /// M, C (each element's beta K), G, K of the free rotor (no bearings),
+  /// every element scattered in mesh order, then the disks.
   const RotorLinearSystem& system() const { return system_; }
   const Eigen::MatrixXd& mass() const { return system_.mass; }
   const Eigen::MatrixXd& damping() const { return system_.damping; }
   const Eigen::MatrixXd& gyroscopic() const { return system_.gyroscopic; }
   const Eigen::MatrixXd& stiffness() const { return system_.stiffness; }
 
-  const std::vector<AssembledBeamElement>& elements() const { return elements_; }
+  /// The shaft elements, in mesh order.
+  const std::vector<ShaftBeamElement>& elements() const { return elements_; }
   const std::vector<AssembledDisk>& disks() const { return disks_; }
 
   /// Polar inertia lumped at each node (shaft halves + disks) [kg m^2].
@@ -122,7 +105,7 @@ class RotorLinearModel {
   int node_count_ = 0;
   MassDiscretisation mass_discretisation_;
   RotorLinearSystem system_;
-  std::vector<AssembledBeamElement> elements_;
+  std::vector<ShaftBeamElement> elements_;
   std::vector<AssembledDisk> disks_;
   Eigen::VectorXd torsional_inertia_;
   Eigen::MatrixXd torsional_mass_;
