@@ -20,13 +20,10 @@ class RaceSupportElement final : public DirectElement {
         ct_(s.torsional_damping_N_m_s_rad),
         drag_coefficient_(s.drag_coefficient),
         drag_radius_m_(s.drag_radius_m) {
+    // The drag radius is the description's: the reader derives an absent one
+    // from the ring the race forms (theory.md), and a drag without a radius
+    // is refused (DescriptionChecks.h), as in the Simbody element.
     const ModelDescription& model = setup.model();
-    if (!(drag_radius_m_ > 0))  // theory.md: defaults to the inner radius of the ring the race forms
-      for (const auto& c : model.ring_contacts)
-        if (c.race == s.race) {
-          drag_radius_m_ = model.ringRadius(c);
-          break;
-        }
     const int race = body_ - setup.stationCount();
     stator_ = setup.housingPoint(s.housing, model.races[race].position_m);
     rate_1_s_ = oscillatorRate_1_s(k_, c_, model.races[race].mass_kg);
