@@ -225,6 +225,12 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
     integrator.interpolate(at, scratch);
     return formulation.sample(at, scratch);
   };
+  // Onsets and releases are searched for with the contact's penetration
+  // alone, without a whole (allocated) sample per probe.
+  const ContactPenetrationProbe penetration = [&](std::size_t contact, double at) {
+    integrator.interpolate(at, scratch);
+    return formulation.contactPenetration(static_cast<int>(contact), scratch);
+  };
   auto emit = [&](double time_s, const Eigen::VectorXd& state) {
     trajectory.samples.push_back(formulation.sample(time_s, state));
     if (observer) observer(time_s, state, formulation);
@@ -283,7 +289,7 @@ void integrate(const ModelDescription& model, DirectFormulation& formulation, In
     const DirectFormulation::KineticEnergyAndPower kinetic = formulation.kineticEnergyAndPower(
         *y_end, cut ? cut_derivative : integrator.endDerivative());
     formulation.sampleInto(t_end, *y_end, step_end);
-    recorder.step(step_end, kinetic.kinetic_J, kinetic.power_W, interpolant);
+    recorder.step(step_end, kinetic.kinetic_J, kinetic.power_W, interpolant, penetration);
   };
 
   try {

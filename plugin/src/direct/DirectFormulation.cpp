@@ -268,6 +268,10 @@ ContactEvaluation DirectFormulation::evaluateContact(int j, const Eigen::VectorX
   return contacts_[j]->evaluate(ElementStateView(y.data(), layout_));
 }
 
+double DirectFormulation::contactPenetration(int j, const Eigen::VectorXd& y) const {
+  return contacts_[j]->penetration(ElementStateView(y.data(), layout_));
+}
+
 void DirectFormulation::derivatives(double /*t*/, const Eigen::VectorXd& y,
                                     Eigen::VectorXd& dydt) const {
   // Valid again only once the whole evaluation is recorded (an element may throw).

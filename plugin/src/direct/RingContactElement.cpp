@@ -47,22 +47,37 @@ RingContactElement::RingContactElement(const ElementSetUp& setup, const RingCont
   if (std::isfinite(period)) rate_1_s_ = 2 * M_PI / period;
 }
 
+Eigen::Vector2d RingContactElement::relativeCentre(const ElementStateView& state) const {
+  double rx = state.x(shaft_), ry = state.y(shaft_);
+  if (ring_ >= 0) {
+    rx -= state.x(ring_);
+    ry -= state.y(ring_);
+  } else if (fixed_ring_.housing >= 0) {
+    const Eigen::Vector4d ring = state.housingPointMotion(fixed_ring_);
+    rx -= ring[0];
+    ry -= ring[1];
+  }
+  return {rx, ry};
+}
+
+double RingContactElement::penetration(const ElementStateView& state) const {
+  const Eigen::Vector2d r = relativeCentre(state);
+  return std::hypot(r[0], r[1]) - clearance_m_;
+}
+
 ContactEvaluation RingContactElement::evaluate(const ElementStateView& state) const {
   ContactEvaluation out;
-  double rx = state.x(shaft_), ry = state.y(shaft_);
+  const Eigen::Vector2d r = relativeCentre(state);
+  const double rx = r[0], ry = r[1];
   double vx = state.vx(shaft_), vy = state.vy(shaft_);
   const double shaft_spin = state.spin(shaft_);
   double ring_spin = 0;
   if (ring_ >= 0) {
-    rx -= state.x(ring_);
-    ry -= state.y(ring_);
     vx -= state.vx(ring_);
     vy -= state.vy(ring_);
     ring_spin = state.spin(ring_);
   } else if (fixed_ring_.housing >= 0) {
     const Eigen::Vector4d ring = state.housingPointMotion(fixed_ring_);
-    rx -= ring[0];
-    ry -= ring[1];
     vx -= ring[2];
     vy -= ring[3];
   }

@@ -21,6 +21,10 @@ class RingContactElement final : public DirectElement {
   /// The contact's kinematics and, unless failed, its forces and the rates
   /// of its internal states.
   ContactEvaluation evaluate(const ElementStateView& state) const;
+  /// evaluate()'s penetration alone, bit for bit, from the positions: whether
+  /// the contact touches (its normal force is zero unless this is positive),
+  /// for the step history's onset and release search.
+  double penetration(const ElementStateView& state) const;
   /// The sampled part of what the last addForces() evaluated (evaluate() at
   /// that call's state): only the caller knows whether that is the state it
   /// asks about (DirectFormulation checks it bit for bit before it uses this).
@@ -38,6 +42,9 @@ class RingContactElement final : public DirectElement {
   double clearance_m() const { return clearance_m_; }
 
  private:
+  /// The shaft centre relative to the ring centre, (x, y).
+  Eigen::Vector2d relativeCentre(const ElementStateView& state) const;
+
   int shaft_;
   int ring_;  // -1: fixed ring in the housing (or the ground)
   HousingPoint fixed_ring_;

@@ -163,6 +163,8 @@ class DirectFormulation {
 
   /// Contact kinematics and forces of contact j at state y.
   ContactEvaluation evaluateContact(int j, const Eigen::VectorXd& y) const;
+  /// evaluateContact(j, y).penetration_m alone, bit for bit, from the positions.
+  double contactPenetration(int j, const Eigen::VectorXd& y) const;
 
   /// Trajectory sample of state y at time t (positions, spins, contacts).
   TrajectorySample sample(double t, const Eigen::VectorXd& y) const;
