@@ -25,6 +25,9 @@ function(rotordrop_test_suite name folder)
 endfunction()
 
 rotordrop_test_suite(test_model model rotordrop_model)
+# White-box tests of the model layer's internal headers ("model/...", e.g.
+# the member-count guard and the description lists), which are not installed.
+target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
 rotordrop_test_suite(test_simbody simbody rotordrop Eigen3::Eigen)
 rotordrop_test_suite(test_direct direct rotordrop_direct rotordrop rotordrop_analysis)
 rotordrop_test_suite(test_analysis analysis rotordrop_analysis rotordrop)

@@ -6,10 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <typeindex>
 
+#include "model/AggregateFieldCount.h"
+#include "model/DescriptionLists.h"
+#include "rotordrop/model/ModelComparison.h"
 #include "rotordrop/model/ModelDescription.h"
 #include "rotordrop/model/ModelSchema.h"
 
@@ -67,6 +72,77 @@ TEST(ElementStorage, AppendsToTheListOfItsKind) {
   bearings.append(model);
   EXPECT_EQ(model.magnetic_bearings.size(), 1u);
   EXPECT_EQ(model.mounts.size(), 2u);
+}
+
+// The comparison and the declared-range checks walk the stored kinds through
+// their storage and the others through DescriptionLists.h: each list of a
+// model must be in exactly one of the two, or a kind is missed or visited
+// twice.
+TEST(ElementStorage, EveryListOfAModelIsStoredOrListedExactlyOnce) {
+  std::map<std::type_index, int> visits;
+  std::set<std::string> list_names;
+  for (const auto& element : modelSchema()) {
+    if (!element.storage.declared()) continue;
+    ++visits[element.storage.description];
+    EXPECT_TRUE(list_names.insert(element.storage.list).second) << element.storage.list;
+  }
+  ModelDescription model;
+  forEachDescriptionList(
+      [&](const char* name, const auto& list) {
+        ++visits[typeid(typename std::decay_t<decltype(list)>::value_type)];
+        EXPECT_TRUE(list_names.insert(name).second) << name;
+      },
+      model);
+  for (const auto& [type, count] : visits) EXPECT_EQ(count, 1) << type.name();
+  // The rest of ModelDescription, counted as aggregate initialisation counts
+  // it: title, source_file, gravity_m_s2 (a double[3], three initializers by
+  // brace elision), rotor_meshes (derived from the rotors) and simulation.
+  constexpr std::size_t kOtherInitializers = 1 + 1 + 3 + 1 + 1;
+  EXPECT_EQ(visits.size() + kOtherInitializers, detail::aggregateFieldCount<ModelDescription>())
+      << "a list of ModelDescription is neither stored by a schema entry nor in DescriptionLists.h";
+}
+
+// The list names a stored kind's comparison messages use are its member's
+// names in ModelDescription.
+TEST(ElementStorage, StoredListsAreNamedAsTheirMembers) {
+  std::map<std::string, std::string> lists;
+  for (const auto& element : modelSchema())
+    if (element.storage.declared()) lists[element.name] = element.storage.list;
+  EXPECT_EQ(lists, (std::map<std::string, std::string>{{"station", "stations"},
+                                                       {"race", "races"},
+                                                       {"housing", "housings"},
+                                                       {"mount", "mounts"},
+                                                       {"magnetic_bearing", "magnetic_bearings"},
+                                                       {"fluid_film_bearing", "fluid_film_bearings"},
+                                                       {"perturbation", "perturbations"}}));
+}
+
+// The members the reader derives for a stored kind are compared, under the
+// member's name.
+TEST(ElementStorage, DerivedMembersAreCompared) {
+  ModelDescription a;
+  a.stations.push_back({});
+  a.stations[0].name = "M1";
+  a.races.push_back({});
+  a.races[0].name = "R1";
+  ModelDescription b = a;
+  EXPECT_EQ(modelDifference(a, b), "");
+  b.stations[0].position_m = 0.25;
+  EXPECT_EQ(modelDifference(a, b), "stations[0] (M1).position_m: 0 != 0.25");
+  b = a;
+  b.stations[0].rotor = "shaft";
+  EXPECT_EQ(modelDifference(a, b), "stations[0] (M1).rotor: '' != 'shaft'");
+  b = a;
+  b.stations[0].unbalance_phase_rad = 1.5;
+  EXPECT_EQ(modelDifference(a, b), "stations[0] (M1).unbalance_phase_rad: 0 != 1.5");
+  b = a;
+  b.races[0].position_m = 0.5;
+  EXPECT_EQ(modelDifference(a, b), "races[0] (R1).position_m: 0 != 0.5");
+  b = a;
+  b.races[0].source_line = 7;
+  EXPECT_EQ(modelDifference(a, b), "") << "where an item was read is not part of the model";
+  b.races.push_back({});
+  EXPECT_EQ(modelDifference(a, b), "races.size(): 1 != 2");
 }
 
 }  // namespace

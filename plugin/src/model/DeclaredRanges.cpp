@@ -37,7 +37,13 @@ void requireDeclaredRanges(std::type_index owner, const void* description, const
 }
 
 void requireDeclaredRanges(const ModelDescription& model) {
-  forEachDescription(model, [](const auto& description, const std::string& name) {
+  forEachStoredKind([&](const ElementStorage& storage) {
+    for (std::size_t i = 0; i < storage.count(model); ++i) {
+      const void* description = storage.item(model, i);
+      requireDeclaredRanges(storage.description, description, storage.name(description));
+    }
+  });
+  forEachUnstoredDescription(model, [](const auto& description, const std::string& name) {
     requireDeclaredRanges(description, name);
   });
 }

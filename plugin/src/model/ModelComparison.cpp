@@ -59,23 +59,66 @@ class Comparison {
   /// binding under the attribute's name, as the file spells it.
   template <class Description>
   void bound(const Description& a, const Description& b) {
-    for (const BoundAttribute& bound_attribute : boundAttributes(typeid(Description))) {
+    bound(typeid(Description), &a, &b);
+  }
+
+  /// The same for two descriptions of type `type`.
+  void bound(std::type_index type, const void* a, const void* b) {
+    for (const BoundAttribute& bound_attribute : boundAttributes(type)) {
       const AttributeSchema* attribute = bound_attribute.attribute;
       ++members_seen_;
       if (!difference_.empty()) continue;
       const AttributeBinding& binding = attribute->binding;
       if (isNumericKind(attribute->kind)) {
-        const double x = binding.get_number(&a), y = binding.get_number(&b);
+        const double x = binding.get_number(a), y = binding.get_number(b);
         if (!(x == y || (std::isnan(x) && std::isnan(y))))
           difference_ = prefix_ + attribute->name + ": " + shown(x) + " != " + shown(y);
       } else {
-        const std::string x = binding.get_word(&a), y = binding.get_word(&b);
+        const std::string x = binding.get_word(a), y = binding.get_word(b);
         // Choices are keywords, shown bare as enums are; names and text quoted.
         const bool keyword = attribute->kind == QuantityKind::Choice;
         if (x != y)
           difference_ = prefix_ + attribute->name + ": " + (keyword ? x : shown(x)) + " != " +
                         (keyword ? y : shown(y));
       }
+    }
+  }
+
+  /// The lists of a kind the schema stores (ElementStorage), item by item:
+  /// its bound attributes, then the members the reader derives; the item's
+  /// source_line is left out. Held to the struct's member count like list().
+  void stored(const ElementStorage& storage, const ModelDescription& a, const ModelDescription& b) {
+    ++members_seen_;  // the list is one member of the model
+    const std::size_t accounted = boundAttributes(storage.description).size() +
+                                  storage.derived.size() + 1 /* source_line */;
+    if (accounted != storage.member_count)
+      throw std::logic_error("model comparison: " + storage.list + " items have " +
+                             std::to_string(storage.member_count) + " members, but " +
+                             std::to_string(accounted) +
+                             " are accounted for; a member was added without its binding or its "
+                             "derived-member declaration (ModelSchema.cpp)");
+    if (!difference_.empty()) return;
+    const std::size_t count = storage.count(a);
+    if (count != storage.count(b)) {
+      difference_ = prefix_ + storage.list + ".size(): " + shown(count) + " != " + shown(storage.count(b));
+      return;
+    }
+    for (std::size_t i = 0; i < count && difference_.empty(); ++i) {
+      const void* x = storage.item(a, i);
+      const void* y = storage.item(b, i);
+      const std::string item_label = storage.name(x);
+      // As compareWithin: the item's members are not the model's.
+      const std::string enclosing_prefix = prefix_;
+      const std::size_t enclosing_seen = members_seen_;
+      prefix_ += storage.list + "[" + std::to_string(i) + "]" +
+                 (item_label.empty() ? "" : " (" + item_label + ")") + ".";
+      bound(storage.description, x, y);
+      for (const DerivedMember& member : storage.derived) {
+        if (member.get_number) field(member.name, member.get_number(x), member.get_number(y));
+        else field(member.name, member.get_word(x), member.get_word(y));
+      }
+      prefix_ = enclosing_prefix;
+      members_seen_ = enclosing_seen;
     }
   }
 
@@ -210,18 +253,6 @@ void compareItem(Comparison& c, const RotorMesh& a, const RotorMesh& b) {
   c.field("elements.size()", a.elements.size(), b.elements.size());
 }
 
-void compareItem(Comparison& c, const StationDescription& a, const StationDescription& b) {
-  c.bound(a, b);
-  c.field("unbalance_phase_rad", a.unbalance_phase_rad, b.unbalance_phase_rad);
-  c.field("rotor", a.rotor, b.rotor);
-  c.field("position_m", a.position_m, b.position_m);
-}
-
-void compareItem(Comparison& c, const RaceDescription& a, const RaceDescription& b) {
-  c.bound(a, b);
-  c.field("position_m", a.position_m, b.position_m);
-}
-
 void compareItem(Comparison& c, const ControlledMagneticBearingDescription& a,
                                const ControlledMagneticBearingDescription& b) {
   c.bound(a, b);
@@ -279,6 +310,7 @@ std::string modelDifference(const ModelDescription& a, const ModelDescription& b
   c.field("title", a.title, b.title);
   for (int axis = 0; axis < 3; ++axis)
     c.field("gravity_m_s2[" + std::to_string(axis) + "]", a.gravity_m_s2[axis], b.gravity_m_s2[axis]);
+  forEachStoredKind([&](const ElementStorage& storage) { c.stored(storage, a, b); });
   forEachDescriptionList(
       [&](const char* field, const auto& list_a, const auto& list_b) {
         using Item = typename std::decay_t<decltype(list_a)>::value_type;

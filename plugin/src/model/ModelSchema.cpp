@@ -6,7 +6,10 @@
 #include <map>
 #include <utility>
 #include <sstream>
+#include <stdexcept>
 
+#include "AggregateFieldCount.h"
+#include "DescriptionLists.h"
 #include "rotordrop/model/ModelDescription.h"
 
 namespace rotordrop {
@@ -271,11 +274,14 @@ ElementSchema attachable(ElementSchema element, const std::string& attribute) {
 }
 
 /// An element kind that is its declaration and nothing else, kept in `list`
-/// of the model: the reader and the writer treat it generically.
+/// of the model: the reader, the writer, the comparison and the
+/// declared-range checks treat it generically.
 template <class Description>
 ElementSchema storedIn(ElementSchema element, std::vector<Description> ModelDescription::*list) {
+  static_assert(kHasSourceLine<Description>, "a stored description remembers its source_line");
   ElementStorage& storage = element.storage;
   storage.description = typeid(Description);
+  storage.list = element.name + "s";
   storage.append = [list](ModelDescription& model) -> void* { return &(model.*list).emplace_back(); };
   storage.count = [list](const ModelDescription& model) { return (model.*list).size(); };
   storage.item = [list](const ModelDescription& model, std::size_t index) -> const void* {
@@ -284,7 +290,27 @@ ElementSchema storedIn(ElementSchema element, std::vector<Description> ModelDesc
   storage.set_source_line = [](void* description, int line) {
     static_cast<Description*>(description)->source_line = line;
   };
+  storage.name = [](const void* description) {
+    return descriptionName(*static_cast<const Description*>(description));
+  };
+  storage.member_count = detail::aggregateFieldCount<Description>();
   return element;
+}
+
+/// A stored kind's member that the reader derives instead of reading it
+/// (see DerivedMember).
+template <class Description>
+void deriveMember(ElementSchema& element, std::string name, double Description::*member) {
+  element.storage.derived.push_back(
+      {std::move(name),
+       [member](const void* description) { return static_cast<const Description*>(description)->*member; },
+       nullptr});
+}
+template <class Description>
+void deriveMember(ElementSchema& element, std::string name, std::string Description::*member) {
+  element.storage.derived.push_back(
+      {std::move(name), nullptr,
+       [member](const void* description) { return static_cast<const Description*>(description)->*member; }});
 }
 
 /// A body others refer to, read before them.
@@ -363,7 +389,7 @@ std::vector<ElementSchema> buildSchema() {
                     "uniform gravity in the x-y plane"});
 
   // A massless or inertia-less free body makes the mass matrix singular.
-  schema.push_back(storedIn(body(lumpedRotorPart(
+  ElementSchema station = storedIn(body(lumpedRotorPart(
       {"station", true, false,
        {nameOf<StationDescription>(),
         bound(ranged(required("mass", K::Mass, "lumped mass"), kPositive), &StationDescription::mass_kg),
@@ -381,9 +407,24 @@ std::vector<ElementSchema> buildSchema() {
         bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
               &StationDescription::initial_spin_rad_s)},
        "rigid rotor station (lumped shaft mass) with x, y and spin"})),
-                            &ModelDescription::stations));
+      &ModelDescription::stations);
+  // A flexible rotor's mesh nodes are stations too: the reader derives
+  // them, with these members, from the rotor and the elements on it, and
+  // the writer writes the rotor instead.
+  deriveMember(station, "unbalance_phase_rad", &StationDescription::unbalance_phase_rad);
+  deriveMember(station, "rotor", &StationDescription::rotor);
+  deriveMember(station, "position_m", &StationDescription::position_m);
+  station.storage.written_alone = [](const void* description) {
+    const auto& node = *static_cast<const StationDescription*>(description);
+    if (!node.rotor.empty()) return false;
+    if (node.unbalance_phase_rad != 0)
+      throw std::invalid_argument("model writer: lumped station '" + node.name +
+                                  "' has an unbalance phase, which the format has only for disks");
+    return true;
+  };
+  schema.push_back(std::move(station));
 
-  schema.push_back(storedIn(body({"race", true, false,
+  ElementSchema race = storedIn(body({"race", true, false,
                     {nameOf<RaceDescription>(),
                      bound(ranged(required("mass", K::Mass, "mass"), kPositive),
                            &RaceDescription::mass_kg),
@@ -393,7 +434,10 @@ std::vector<ElementSchema> buildSchema() {
                      bound(optional("spin", K::AngularSpeed, "0", "initial spin about +z"),
                            &RaceDescription::initial_spin_rad_s)},
                     "auxiliary-bearing inner race: a free body with x, y and spin"}),
-                            &ModelDescription::races));
+                                    &ModelDescription::races);
+  // On a flexible rotor, the plane of the contact that uses it.
+  deriveMember(race, "position_m", &RaceDescription::position_m);
+  schema.push_back(std::move(race));
 
   schema.push_back(lumpedRotorPart(failing(
       {"shaft", true, false,

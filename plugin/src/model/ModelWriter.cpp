@@ -220,17 +220,16 @@ class ModelXmlWriter {
     writeBound("gravity", model_);
     for (const auto& material : model_.materials) writeMaterial(material);
     for (const auto& rotor : model_.rotors) writeRotor(rotor);
-    for (const auto& station : model_.stations)
-      if (station.rotor.empty()) writeStation(station);
+    // The kinds the schema stores, in schema order, then those written by
+    // hand; the reader takes them in any order.
+    for (const ElementSchema& schema : modelSchema())
+      if (schema.storage.declared()) writeStored(schema);
     for (const auto& shaft : model_.shaft_couplings) writeShaft(shaft);
-    for (const char* tag : {"race", "housing", "mount", "magnetic_bearing", "fluid_film_bearing"})
-      writeStored(tag);
     for (const auto& support : model_.race_supports) writeRaceSupport(support);
     for (const auto& bearing : model_.ball_bearings) writeBallBearing(bearing);
     for (const auto& contact : model_.ring_contacts) writeRingContact(contact);
     for (const auto& amb : model_.controlled_magnetic_bearings) writeControlledMagnetic(amb);
     for (const auto& failure : model_.failures) writeFailure(failure);
-    writeStored("perturbation");
     for (const auto& drive : model_.drives) writeDrive(drive);
     writeBound("simulation", model_.simulation);
     out_ << "</rotordrop>\n";
@@ -250,13 +249,13 @@ class ModelXmlWriter {
 
   /// Every element of a kind that is its declaration, from where the schema
   /// says the model keeps it (ElementStorage), in the model's order.
-  void writeStored(const std::string& tag) {
-    const ElementSchema* schema = findElementSchema(tag);
-    if (!schema || !schema->storage.declared())
-      throw std::logic_error("model writer: <" + tag + "> has no storage declared in the schema");
-    const ElementStorage& storage = schema->storage;
-    for (std::size_t i = 0; i < storage.count(model_); ++i)
-      element(writerFor(tag).bound(storage.item(model_, i), storage.description));
+  void writeStored(const ElementSchema& schema) {
+    const ElementStorage& storage = schema.storage;
+    for (std::size_t i = 0; i < storage.count(model_); ++i) {
+      const void* description = storage.item(model_, i);
+      if (storage.written_alone && !storage.written_alone(description)) continue;
+      element(writerFor(schema.name).bound(description, storage.description));
+    }
   }
 
   void writeMaterial(const MaterialDescription& material) {
@@ -281,13 +280,6 @@ class ModelXmlWriter {
                   .number("mass", disk.mass_kg)
                   .number("polar_inertia", disk.polar_inertia_kg_m2)
                   .number("diametral_inertia", disk.diametral_inertia_kg_m2));
-  }
-
-  void writeStation(const StationDescription& station) {
-    if (station.unbalance_phase_rad != 0)
-      throw std::invalid_argument("model writer: lumped station '" + station.name +
-                                  "' has an unbalance phase, which the format has only for disks");
-    writeBound("station", station);
   }
 
   void writeShaft(const ShaftCouplingDescription& shaft) {

@@ -150,20 +150,48 @@ struct AttributeSchema {
   AttributeBinding binding;
 };
 
+/// A member of a stored description that no attribute fills: the reader
+/// derives it (a flexible rotor's node position, a race's axial plane). The
+/// comparison compares it under its member's name; get_number is set for a
+/// number, get_word for a word.
+struct DerivedMember {
+  std::string name;
+  std::function<double(const void* description)> get_number;
+  std::function<std::string(const void* description)> get_word;
+};
+
 /// Where a ModelDescription keeps the descriptions of an element kind that is
-/// its declaration and nothing else (every attribute bound, no check across
-/// attributes): the reader appends one per element and converts it through
-/// the bindings, and the writer writes each from them (the stations: those
-/// of a lumped rotor; a flexible rotor's are its mesh nodes). Empty (not
-/// declared) for the kinds read and written by hand.
+/// its declaration (every attribute bound, the members the reader derives
+/// declared as such): the reader appends one per element and converts it
+/// through the bindings, the writer writes each from them, and the
+/// comparison and the declared-range checks walk them through this, so such
+/// a kind needs no line of its own elsewhere in the model layer. Empty (not
+/// declared) for the kinds read and written by hand, which
+/// src/model/DescriptionLists.h lists instead.
 struct ElementStorage {
   std::type_index description = typeid(void);
+  /// The list's member name in ModelDescription ("mounts"), as the
+  /// comparison's messages name it: the element's tag in the plural.
+  std::string list;
   /// A default description appended to the kind's list; the element's.
   std::function<void*(ModelDescription& model)> append;
   std::function<std::size_t(const ModelDescription& model)> count;
   std::function<const void*(const ModelDescription& model, std::size_t index)> item;
   /// Where in the file the description was read (its source_line).
   std::function<void(void* description, int line)> set_source_line;
+  /// The element's name for messages; empty for unnamed kinds.
+  std::function<std::string(const void* description)> name;
+  /// The description struct's member count (AggregateFieldCount.h), which
+  /// the comparison holds its bound attributes, derived members and
+  /// source_line to: a member added without a binding fails every
+  /// comparison.
+  std::size_t member_count = 0;
+  std::vector<DerivedMember> derived;
+  /// Whether the writer writes an item as an element of its own (a flexible
+  /// rotor's nodes are written as the rotor they are derived from); throws
+  /// std::invalid_argument for an item the format cannot express. Empty:
+  /// every item.
+  std::function<bool(const void* description)> written_alone;
 
   bool declared() const { return static_cast<bool>(append); }
 };
