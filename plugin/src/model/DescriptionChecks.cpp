@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -52,7 +51,6 @@ std::string takenFrom(const QuotedValues& quoted, const std::string& attribute) 
   const std::string source = quoted.source(attribute);
   return source.empty() ? "" : " and no " + source + " to take it from";
 }
-
 
 }  // namespace
 

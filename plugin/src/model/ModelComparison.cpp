@@ -106,19 +106,13 @@ class Comparison {
     for (std::size_t i = 0; i < count && difference_.empty(); ++i) {
       const void* x = storage.item(a, i);
       const void* y = storage.item(b, i);
-      const std::string item_label = storage.name(x);
-      // As compareWithin: the item's members are not the model's.
-      const std::string enclosing_prefix = prefix_;
-      const std::size_t enclosing_seen = members_seen_;
-      prefix_ += storage.list + "[" + std::to_string(i) + "]" +
-                 (item_label.empty() ? "" : " (" + item_label + ")") + ".";
-      bound(storage.description, x, y);
-      for (const DerivedMember& member : storage.derived) {
-        if (member.get_number) field(member.name, member.get_number(x), member.get_number(y));
-        else field(member.name, member.get_word(x), member.get_word(y));
-      }
-      prefix_ = enclosing_prefix;
-      members_seen_ = enclosing_seen;
+      within(itemPath(storage.list, i, storage.name(x)), [&] {
+        bound(storage.description, x, y);
+        for (const DerivedMember& member : storage.derived) {
+          if (member.get_number) field(member.name, member.get_number(x), member.get_number(y));
+          else field(member.name, member.get_word(x), member.get_word(y));
+        }
+      });
     }
   }
 
@@ -137,12 +131,8 @@ class Comparison {
       difference_ = prefix_ + name + ".size(): " + shown(a.size()) + " != " + shown(b.size());
       return;
     }
-    for (std::size_t i = 0; i < a.size() && difference_.empty(); ++i) {
-      const std::string item_label = label(a[i]);
-      compareWithin(name + "[" + std::to_string(i) + "]" +
-                        (item_label.empty() ? "" : " (" + item_label + ")"),
-                    a[i], b[i], compare);
-    }
+    for (std::size_t i = 0; i < a.size() && difference_.empty(); ++i)
+      within(itemPath(name, i, label(a[i])), [&] { compareMembers(a[i], b[i], compare); });
   }
 
   /// One struct member compared as a whole, like one list item.
@@ -152,21 +142,26 @@ class Comparison {
     ++members_seen_;
     requireEveryMemberCompared<T>(name, compare);
     if (!difference_.empty()) return;
-    compareWithin(name, a, b, compare);
+    within(name, [&] { compareMembers(a, b, compare); });
   }
 
   const std::string& difference() const { return difference_; }
 
  private:
-  /// compare on two items under the path `path.`; their members are not the
-  /// enclosing item's, so its count is kept aside meanwhile.
-  template <class T>
-  void compareWithin(const std::string& path, const T& a, const T& b,
-                     const std::function<void(Comparison&, const T&, const T&)>& compare) {
+  /// "name[i] (label)": a list item's path in messages.
+  static std::string itemPath(const std::string& name, std::size_t index, const std::string& item_label) {
+    return name + "[" + std::to_string(index) + "]" + (item_label.empty() ? "" : " (" + item_label + ")");
+  }
+
+  /// Runs compare_members under the path `path.`; the members it compares
+  /// are not the enclosing item's, so that item's count is kept aside
+  /// meanwhile.
+  template <class CompareMembers>
+  void within(const std::string& path, CompareMembers&& compare_members) {
     const std::string enclosing_prefix = prefix_;
     const std::size_t enclosing_seen = members_seen_;
     prefix_ += path + ".";
-    compareMembers(a, b, compare);
+    compare_members();
     prefix_ = enclosing_prefix;
     members_seen_ = enclosing_seen;
   }

@@ -1358,7 +1358,9 @@ class Converter {
                                         [&](const RingContactDescription& c) { return c.race == support.race; });
       if (contact != model.ring_contacts.end()) support.drag_radius_m = model.ringRadius(*contact);
     }
-    readHousingStop(values, support);
+    // The housing stop's clearance (0 without a stop); checkRaceSupport
+    // checks it with the stiffness.
+    if (values.has("stop_clearance")) support.stop_clearance_m = values.number("stop_clearance");
     const WrittenValues written(values, {{"drag_radius", "<ring_contact> on race '" + support.race + "'"}});
     written.require(checkRaceSupport(support, written));
     return support;
@@ -1371,12 +1373,6 @@ class Converter {
     const WrittenValues written(values);
     written.require(checkDrive(drive, written));
     return drive;
-  }
-
-  /// The housing stop of a race support: its clearance (0 without a stop);
-  /// checkRaceSupport checks it with the stiffness.
-  static void readHousingStop(const ElementValues& values, RaceSupportDescription& support) {
-    if (values.has("stop_clearance")) support.stop_clearance_m = values.number("stop_clearance");
   }
 
   BallBearingDescription readBallBearing(const ElementValues& values,
@@ -1601,8 +1597,6 @@ class Converter {
     convertValues(values, simulation);
     const WrittenValues written(values);
     written.require(checkSimulation(simulation, written));
-    // A fixed step may be longer than the output interval: the engines
-    // interpolate the samples within the steps.
     return simulation;
   }
 
