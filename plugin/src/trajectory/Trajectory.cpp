@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -190,6 +191,38 @@ Trajectory readTrajectoryCsvFile(const std::string& path,
   return readTrajectoryCsv(in, path, race_names);
 }
 
+namespace {
+
+/// A row of trajectory.csv, each number as printf's "%.<digits>g" writes it
+/// (std::to_chars with a precision is specified so, and the stream's
+/// precision-only format is that too), without a stream's per-value work: the
+/// stream took about a tenth of a paper case's whole `rotordrop run`.
+class CsvRow {
+ public:
+  void clear() { text_.clear(); }
+  void number(double value, int digits) {
+    char digits_text[40];
+    const auto written = std::to_chars(digits_text, digits_text + sizeof digits_text, value,
+                                       std::chars_format::general, digits);
+    text_.append(digits_text, written.ptr);
+  }
+  void next(double value) {
+    text_ += ',';
+    number(value, kValueDigits);
+  }
+  const std::string& text() const { return text_; }
+
+  // Times get more digits than the values: the last two samples may be
+  // closer than 12 digits resolve, and the reader insists that t increases.
+  static constexpr int kTimeDigits = 15;
+  static constexpr int kValueDigits = 12;
+
+ private:
+  std::string text_;
+};
+
+}  // namespace
+
 void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out) {
   if (!trajectory.statistics.run_id.empty())
     out << kCommentStart << " run_id=" << percentEncode(trajectory.statistics.run_id)
@@ -197,17 +230,23 @@ void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out) {
   const auto names = headerNames(trajectory);
   for (std::size_t i = 0; i < names.size(); ++i)
     out << (i ? "," : "") << names[i];
-  out << '\n' << std::setprecision(12);
+  out << '\n';
+  CsvRow row;
   for (const auto& sample : trajectory.samples) {
-    // Times get more digits than the values: the last two samples may be
-    // closer than 12 digits resolve, and the reader insists that t increases.
-    out << std::setprecision(15) << sample.time_s << std::setprecision(12);
+    row.clear();
+    row.number(sample.time_s, CsvRow::kTimeDigits);
     for (const auto* bodies : {&sample.stations, &sample.races})
-      for (const auto& body : *bodies)
-        out << ',' << body.x_m << ',' << body.y_m << ',' << body.spin_rad_s;
-    for (const auto& contact : sample.contacts)
-      out << ',' << contact.penetration_m << ',' << contact.normal_force_N
-          << ',' << contact.friction_force_N << ',' << contact.slip_velocity_m_s;
+      for (const auto& body : *bodies) {
+        row.next(body.x_m);
+        row.next(body.y_m);
+        row.next(body.spin_rad_s);
+      }
+    for (const auto& contact : sample.contacts) {
+      row.next(contact.penetration_m);
+      row.next(contact.normal_force_N);
+      row.next(contact.friction_force_N);
+      row.next(contact.slip_velocity_m_s);
+    }
     // A short row would shift every later column: refuse it here rather than
     // write a file that reads back wrong.
     if (sample.channels.size() != trajectory.channels.size())
@@ -215,8 +254,8 @@ void writeTrajectoryCsv(const Trajectory& trajectory, std::ostream& out) {
                                   " s has " + std::to_string(sample.channels.size()) +
                                   " channel values for " +
                                   std::to_string(trajectory.channels.size()) + " channels");
-    for (const double value : sample.channels) out << ',' << value;
-    out << '\n';
+    for (const double value : sample.channels) row.next(value);
+    out << row.text() << '\n';
   }
 }
 
