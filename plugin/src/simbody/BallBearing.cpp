@@ -30,17 +30,18 @@ class BallBearingImplementation : public FailableForceImplementation {
 
   BallBearing::Load calcLoad(const State& state) const {
     if (isFailed(state)) return {};
-    return workingLoad(state, frame(state));
+    return workingLoad(state, detail::BodyMotion(state, race_), frame(state));
   }
 
  protected:
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
+    const detail::BodyMotion race(state, race_);
     const auto frame = this->frame(state);
-    const BallBearing::Load load = workingLoad(state, frame);
+    const BallBearing::Load load = workingLoad(state, race, frame);
     const Vec3 axis = frame.axis();
     const Vec3 force = detail::toGround(frame, load.force_N);
-    race_.applyForceToBodyPoint(state, Vec3(0), force, bodyForces);
-    race_.applyBodyTorque(state, load.friction_torque_N_m * axis, bodyForces);
+    race.applyForceToBodyPoint(Vec3(0), force, bodyForces);
+    race.applyBodyTorque(load.friction_torque_N_m * axis, bodyForces);
     if (has_outer_race_) {
       // Equal and opposite on the outer race, at its centre (as the direct
       // engine's generalized forces on its x, y and spin).
@@ -48,8 +49,7 @@ class BallBearingImplementation : public FailableForceImplementation {
       outer_race_.applyBodyTorque(state, -load.friction_torque_N_m * axis, bodyForces);
     } else if (!housing_.isGround()) {
       housing_.applyForceToBodyPoint(
-          state, housing_.findStationAtGroundPoint(state, race_.getBodyOriginLocation(state)),
-          -force, bodyForces);
+          state, housing_.findStationAtGroundPoint(state, race.origin()), -force, bodyForces);
       housing_.applyBodyTorque(state, -load.friction_torque_N_m * axis, bodyForces);
     }
   }
@@ -96,8 +96,9 @@ class BallBearingImplementation : public FailableForceImplementation {
   }
 
   // The law, shared by the force and the report.
-  BallBearing::Load workingLoad(const State& state, const detail::AxialFrame& frame) const {
-    const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
+  BallBearing::Load workingLoad(const State& state, const detail::BodyMotion& race,
+                                const detail::AxialFrame& frame) const {
+    const auto motion = detail::frameLateralMotion(race, Vec3(0), frame);
     const double cage = cageAngle(state);
     BallBearing::Load load;
     for (int j = 0; j < d_.ball_count; ++j) {
@@ -115,7 +116,7 @@ class BallBearingImplementation : public FailableForceImplementation {
     const Vec3 axis = frame.axis();
     const Vec3 reference_angular_velocity =
         has_outer_race_ ? outer_race_.getBodyAngularVelocity(state) : frame.angular_velocity;
-    const double spin = ~(race_.getBodyAngularVelocity(state) - reference_angular_velocity) * axis;
+    const double spin = ~(race.angularVelocity() - reference_angular_velocity) * axis;
     load.spin_rad_s = spin;
     const double regularized_sign =
         regularizedSpinSign(spin);

@@ -39,12 +39,17 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
   };
 
   Evaluation evaluate(const State& state) const {
+    return evaluate(state, detail::BodyMotion(state, stator_), detail::BodyPose(state, actuator_));
+  }
+
+  Evaluation evaluate(const State& state, const detail::BodyMotion& stator,
+                      const detail::BodyPose& actuator) const {
     Evaluation e;
-    const auto actuator_frame = detail::axialFrame(state, stator_, actuator_centre_);
-    const auto sensor_frame = detail::axialFrame(state, stator_, sensor_centre_);
-    const Vec2 x_actuator =
-        detail::frameLateralPosition(state, actuator_, Vec3(0), actuator_frame);
-    const auto sensed = detail::frameLateralMotion(state, sensor_, Vec3(0), sensor_frame);
+    const auto actuator_frame = detail::axialFrame(stator, actuator_centre_);
+    const auto sensor_frame = detail::axialFrame(stator, sensor_centre_);
+    const Vec2 x_actuator = detail::frameLateralPosition(actuator, Vec3(0), actuator_frame);
+    const auto sensed =
+        detail::frameLateralMotion(detail::BodyMotion(state, sensor_), Vec3(0), sensor_frame);
     const Vector& z = state.getZ(subsystemIndex());
     const double i0 = d_.bias_current_A;
     const bool failed = isFailed(state);
@@ -137,18 +142,19 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
 
  private:
   void apply(const State& state, Vector_<SpatialVec>& bodyForces) const {
-    const Evaluation e = evaluate(state);
+    const detail::BodyMotion stator(state, stator_);
+    const detail::BodyPose actuator(state, actuator_);
+    const Evaluation e = evaluate(state, stator, actuator);
     Vector& zdot = state.updZDot(subsystemIndex());
     for (int a = 0; a < 2; ++a)
       for (int i = 0; i < states_per_axis_; ++i)
         zdot[z_index_ + states_per_axis_ * a + i] = e.rate[a][i];
-    const auto frame = detail::axialFrame(state, stator_, actuator_centre_);
+    const auto frame = detail::axialFrame(stator, actuator_centre_);
     const Vec3 force = detail::toGround(frame, e.report.force_N);
-    actuator_.applyForceToBodyPoint(state, Vec3(0), force, bodyForces);
-    if (!stator_.isGround()) {
-      const Vec3 point = actuator_.findStationLocationInGround(state, Vec3(0));
-      stator_.applyForceToBodyPoint(state, stator_.findStationAtGroundPoint(state, point), -force,
-                                    bodyForces);
+    actuator.applyForceToBodyPoint(Vec3(0), force, bodyForces);
+    if (!stator.isGround()) {
+      const Vec3 point = actuator.stationLocation(Vec3(0));
+      stator.applyForceToBodyPoint(stator.stationAtGroundPoint(point), -force, bodyForces);
     }
   }
 

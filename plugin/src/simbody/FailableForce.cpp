@@ -7,7 +7,11 @@ namespace rotordrop {
 using namespace SimTK;
 
 bool FailableForceImplementation::isFailed(const State& state) const {
-  return Value<bool>::downcast(state.getDiscreteVariable(subsystemIndex(), failed_index_));
+  // Asked in every evaluation of every element: the variable is this
+  // element's own Value<bool> (realizeTopology), so the checked downcast, a
+  // dynamic_cast in a Simbody built without NDEBUG, would buy nothing.
+  return static_cast<const Value<bool>&>(
+             state.getDiscreteVariable(subsystemIndex(), failed_index_)).get();
 }
 
 void FailableForceImplementation::setFailed(State& state, bool failed) const {

@@ -19,8 +19,9 @@ HousingSpringDamperImplementation::HousingSpringDamperImplementation(
       damping_N_s_m_(damping_N_s_m) {}
 
 Vec2 HousingSpringDamperImplementation::workingForce(const State& state) const {
-  const auto frame = detail::axialFrame(state, stator_, centre_in_stator_);
-  const auto motion = detail::frameLateralMotion(state, body_, station_in_body_, frame);
+  const auto frame = detail::axialFrame(detail::BodyMotion(state, stator_), centre_in_stator_);
+  const auto motion =
+      detail::frameLateralMotion(detail::BodyMotion(state, body_), station_in_body_, frame);
   return -(stiffness_N_m_ * motion.position) - damping_N_s_m_ * motion.velocity;
 }
 
@@ -30,16 +31,16 @@ Vec2 HousingSpringDamperImplementation::calcLateralForce(const State& state) con
 
 void HousingSpringDamperImplementation::calcWorkingForce(
     const State& state, Vector_<SpatialVec>& bodyForces) const {
-  const auto frame = detail::axialFrame(state, stator_, centre_in_stator_);
-  const auto motion = detail::frameLateralMotion(state, body_, station_in_body_, frame);
+  const detail::BodyMotion stator(state, stator_), body(state, body_);
+  const auto frame = detail::axialFrame(stator, centre_in_stator_);
+  const auto motion = detail::frameLateralMotion(body, station_in_body_, frame);
   const Vec3 force =
       detail::toGround(frame, -(stiffness_N_m_ * motion.position) - damping_N_s_m_ * motion.velocity);
-  body_.applyForceToBodyPoint(state, station_in_body_, force, bodyForces);
+  body.applyForceToBodyPoint(station_in_body_, force, bodyForces);
   // The reaction on the housing; Ground discards it, a moving stator feels it.
-  if (!stator_.isGround()) {
-    const Vec3 point = body_.findStationLocationInGround(state, station_in_body_);
-    stator_.applyForceToBodyPoint(state, stator_.findStationAtGroundPoint(state, point), -force,
-                                  bodyForces);
+  if (!stator.isGround()) {
+    const Vec3 point = body.stationLocation(station_in_body_);
+    stator.applyForceToBodyPoint(stator.stationAtGroundPoint(point), -force, bodyForces);
   }
 }
 

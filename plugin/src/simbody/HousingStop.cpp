@@ -21,18 +21,19 @@ class HousingStopImplementation : public FailableForceImplementation {
 
   Vec2 calcForce(const State& state) const {
     if (isFailed(state)) return Vec2(0);
-    return workingForce(state, detail::axialFrame(state, housing_, centre_in_housing_));
+    return workingForce(detail::BodyMotion(state, race_),
+                        detail::axialFrame(detail::BodyMotion(state, housing_), centre_in_housing_));
   }
 
  protected:
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
-    const auto frame = detail::axialFrame(state, housing_, centre_in_housing_);
-    const Vec3 force = detail::toGround(frame, workingForce(state, frame));
-    race_.applyForceToBodyPoint(state, Vec3(0), force, bodyForces);
-    if (!housing_.isGround())
-      housing_.applyForceToBodyPoint(
-          state, housing_.findStationAtGroundPoint(state, race_.getBodyOriginLocation(state)),
-          -force, bodyForces);
+    const detail::BodyMotion race(state, race_), housing(state, housing_);
+    const auto frame = detail::axialFrame(housing, centre_in_housing_);
+    const Vec3 force = detail::toGround(frame, workingForce(race, frame));
+    race.applyForceToBodyPoint(Vec3(0), force, bodyForces);
+    if (!housing.isGround())
+      housing.applyForceToBodyPoint(housing.stationAtGroundPoint(race.origin()), -force,
+                                    bodyForces);
   }
 
   Real calcWorkingPotentialEnergy(const State& state) const override {
@@ -43,8 +44,8 @@ class HousingStopImplementation : public FailableForceImplementation {
   }
 
  private:
-  Vec2 workingForce(const State& state, const detail::AxialFrame& frame) const {
-    const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
+  Vec2 workingForce(const detail::BodyMotion& race, const detail::AxialFrame& frame) const {
+    const auto motion = detail::frameLateralMotion(race, Vec3(0), frame);
     const double distance = motion.position.norm();
     const double e = distance - support_.stop_clearance_m;
     if (!(e > 0)) return Vec2(0);

@@ -20,24 +20,25 @@ class RaceSupportImplementation : public FailableForceImplementation {
 
   RaceSupport::Load calcLoad(const State& state) const {
     if (isFailed(state)) return {};
-    const auto frame = detail::axialFrame(state, housing_, centre_in_housing_);
-    const WorkingLoad load = workingLoad(state, frame);
+    const detail::BodyMotion race(state, race_);
+    const auto frame = detail::axialFrame(detail::BodyMotion(state, housing_), centre_in_housing_);
+    const WorkingLoad load = workingLoad(race, frame);
     return {load.support, load.torque, load.spin};
   }
 
  protected:
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
-    const auto frame = detail::axialFrame(state, housing_, centre_in_housing_);
-    [[maybe_unused]] const auto [support, torque, spin] = workingLoad(state, frame);
+    const detail::BodyMotion race(state, race_), housing(state, housing_);
+    const auto frame = detail::axialFrame(housing, centre_in_housing_);
+    [[maybe_unused]] const auto [support, torque, spin] = workingLoad(race, frame);
     const Vec3 axis = frame.axis();
     const Vec3 force = detail::toGround(frame, support);
-    race_.applyForceToBodyPoint(state, Vec3(0), force, bodyForces);
-    race_.applyBodyTorque(state, torque * axis, bodyForces);
-    if (!housing_.isGround()) {
-      housing_.applyForceToBodyPoint(
-          state, housing_.findStationAtGroundPoint(state, race_.getBodyOriginLocation(state)),
-          -force, bodyForces);
-      housing_.applyBodyTorque(state, -torque * axis, bodyForces);
+    race.applyForceToBodyPoint(Vec3(0), force, bodyForces);
+    race.applyBodyTorque(torque * axis, bodyForces);
+    if (!housing.isGround()) {
+      housing.applyForceToBodyPoint(housing.stationAtGroundPoint(race.origin()), -force,
+                                    bodyForces);
+      housing.applyBodyTorque(-torque * axis, bodyForces);
     }
   }
 
@@ -54,12 +55,12 @@ class RaceSupportImplementation : public FailableForceImplementation {
     double spin;    // the race's, relative to the housing
   };
   // The law, shared by the force and the report.
-  WorkingLoad workingLoad(const State& state, const detail::AxialFrame& frame) const {
-    const auto motion = detail::frameLateralMotion(state, race_, Vec3(0), frame);
+  WorkingLoad workingLoad(const detail::BodyMotion& race, const detail::AxialFrame& frame) const {
+    const auto motion = detail::frameLateralMotion(race, Vec3(0), frame);
     const Vec2 support = -d_.stiffness_N_m * motion.position -
                          d_.damping_N_s_m * motion.velocity;
     const Vec3 axis = frame.axis();
-    const double spin = ~(race_.getBodyAngularVelocity(state) - frame.angular_velocity) * axis;
+    const double spin = ~(race.angularVelocity() - frame.angular_velocity) * axis;
     const double regularized_sign =
         regularizedSpinSign(spin);
     const double torque = -d_.torsional_damping_N_m_s_rad * spin -

@@ -49,29 +49,35 @@ class RingContactImplementation : public FailableForceImplementation {
   // The shaft centre's offset from the ring centre, in the ring's lateral
   // plane: one expression for the force and for the penetration alone, so
   // that the two agree to the bit.
-  Vec3 lateralOffset(const State& state, const Vec3& axis, const Vec3& shaft_centre) const {
-    return detail::perpendicular(shaft_centre - ring_.findStationLocationInGround(state, ring_centre_),
-                                 axis);
+  Vec3 lateralOffset(const detail::BodyPose& ring, const Vec3& axis,
+                     const Vec3& shaft_centre) const {
+    return detail::perpendicular(shaft_centre - ring.stationLocation(ring_centre_), axis);
   }
 
   double penetration(const State& state) const {
-    const Vec3 axis(ring_.getBodyRotation(state).z());
-    const Vec3 shaft_centre = shaft_.findStationLocationInGround(state, shaft_centre_);
-    return lateralOffset(state, axis, shaft_centre).norm() - d_.radial_clearance_m;
+    const detail::BodyPose shaft(state, shaft_), ring(state, ring_);
+    const Vec3 axis(ring.rotation().z());
+    const Vec3 shaft_centre = shaft.stationLocation(shaft_centre_);
+    return lateralOffset(ring, axis, shaft_centre).norm() - d_.radial_clearance_m;
   }
 
   Evaluation evaluate(const State& state) const {
+    return evaluate(state, detail::BodyMotion(state, shaft_), detail::BodyMotion(state, ring_));
+  }
+
+  Evaluation evaluate(const State& state, const detail::BodyMotion& shaft,
+                      const detail::BodyMotion& ring) const {
     const auto& p = d_;
     Evaluation e;
     auto& report = e.report;
     // Lateral quantities live in the plane perpendicular to the ring's axis
     // (its body z) through the ring centre; the axial offset between the
     // shaft point and the ring centre is ignored.
-    const Vec3 axis(ring_.getBodyRotation(state).z());
-    const Vec3 shaft_centre = shaft_.findStationLocationInGround(state, shaft_centre_);
-    const Vec3 relative_velocity = shaft_.findStationVelocityInGround(state, shaft_centre_) -
-                                   ring_.findStationVelocityInGround(state, ring_centre_);
-    const Vec3 offset = lateralOffset(state, axis, shaft_centre);
+    const Vec3 axis(ring.rotation().z());
+    const Vec3 shaft_centre = shaft.stationLocation(shaft_centre_);
+    const Vec3 relative_velocity =
+        shaft.stationVelocity(shaft_centre_) - ring.stationVelocity(ring_centre_);
+    const Vec3 offset = lateralOffset(ring, axis, shaft_centre);
     const double distance = offset.norm();
     if (distance > 0) report.normal = offset / distance;
     const Vec3& n = report.normal;
@@ -83,8 +89,8 @@ class RingContactImplementation : public FailableForceImplementation {
     report.shaft_arm_m = shaft_radius_m_ - 0.5 * delta;
     report.ring_arm_m = shaft_radius_m_ + p.radial_clearance_m + 0.5 * delta;
     report.slip_velocity_m_s = ~t * relative_velocity +
-                               detail::spinRateAbout(state, shaft_, axis) * report.shaft_arm_m -
-                               detail::spinRateAbout(state, ring_, axis) * report.ring_arm_m;
+                               (~shaft.angularVelocity() * axis) * report.shaft_arm_m -
+                               (~ring.angularVelocity() * axis) * report.ring_arm_m;
     e.contact_point_in_ground = shaft_centre + report.shaft_arm_m * n;
 
     if (delta > 0) {
@@ -146,19 +152,18 @@ class RingContactImplementation : public FailableForceImplementation {
   }
 
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
-    const Evaluation e = evaluate(state);
+    const detail::BodyMotion shaft(state, shaft_), ring(state, ring_);
+    const Evaluation e = evaluate(state, shaft, ring);
     Vector& zdot = state.updZDot(subsystemIndex());
     zdot[z_index_] = e.anchor_rate_m_s / anchorUnit_m();
     zdot[z_index_ + 1] = e.sliding_rate_1_s;
     const auto& r = e.report;
     if (r.normal_force_N == 0 && r.friction_force_N == 0) return;
-    const Vec3 axis(ring_.getBodyRotation(state).z());
+    const Vec3 axis(ring.rotation().z());
     const Vec3 on_shaft = -r.normal_force_N * r.normal + r.friction_force_N * (axis % r.normal);
     const Vec3& point = e.contact_point_in_ground;
-    shaft_.applyForceToBodyPoint(state, shaft_.findStationAtGroundPoint(state, point), on_shaft,
-                                 bodyForces);
-    ring_.applyForceToBodyPoint(state, ring_.findStationAtGroundPoint(state, point), -on_shaft,
-                                bodyForces);
+    shaft.applyForceToBodyPoint(shaft.stationAtGroundPoint(point), on_shaft, bodyForces);
+    ring.applyForceToBodyPoint(ring.stationAtGroundPoint(point), -on_shaft, bodyForces);
   }
 
   // Energies need only positions (Stage::Position), unlike evaluate().

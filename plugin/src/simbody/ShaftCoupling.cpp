@@ -34,21 +34,24 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
     const double ks = d_.bending_stiffness_N_m;
     const double cs = d_.bending_damping_N_s_m;
-    for (std::size_t i = 0; i + 2 < stations_.size(); ++i) {
-      const Vec2 curvature = position(state, i) - 2 * position(state, i + 1) + position(state, i + 2);
-      const Vec2 curvature_rate = velocity(state, i) - 2 * velocity(state, i + 1) + velocity(state, i + 2);
+    // Each station's kinematics is read once and kept while the three-station
+    // window of the curvature law and the pair of the torsion law use it.
+    detail::BodyMotion first(state, stations_[0]), second(state, stations_[1]);
+    for (std::size_t i = 0;; ++i) {
+      torsion(first, second, bodyForces);
+      if (i + 2 >= stations_.size()) break;
+      const detail::BodyMotion third(state, stations_[i + 2]);
+      const Vec2 curvature = lateral(first.origin()) - 2 * lateral(second.origin()) +
+                             lateral(third.origin());
+      const Vec2 curvature_rate = lateral(first.originVelocity()) -
+                                  2 * lateral(second.originVelocity()) +
+                                  lateral(third.originVelocity());
       const Vec2 bending = ks * curvature + cs * curvature_rate;
-      applyAtOrigin(state, i, -bending, bodyForces);
-      applyAtOrigin(state, i + 1, 2 * bending, bodyForces);
-      applyAtOrigin(state, i + 2, -bending, bodyForces);
-    }
-    for (std::size_t i = 0; i + 1 < stations_.size(); ++i) {
-      const double torque =
-          -d_.torsional_stiffness_N_m_rad * twist(state, i) -
-          d_.torsional_damping_N_m_s_rad *
-              (detail::spinRate(state, stations_[i]) - detail::spinRate(state, stations_[i + 1]));
-      stations_[i].applyBodyTorque(state, Vec3(0, 0, torque), bodyForces);
-      stations_[i + 1].applyBodyTorque(state, Vec3(0, 0, -torque), bodyForces);
+      first.applyForceToBodyPoint(Vec3(0), detail::spatial(-bending), bodyForces);
+      second.applyForceToBodyPoint(Vec3(0), detail::spatial(2 * bending), bodyForces);
+      third.applyForceToBodyPoint(Vec3(0), detail::spatial(-bending), bodyForces);
+      first = second;
+      second = third;
     }
   }
 
@@ -67,20 +70,26 @@ class ShaftCouplingImplementation : public FailableForceImplementation {
   Vec2 position(const State& state, std::size_t i) const {
     return detail::lateral(stations_[i].getBodyOriginLocation(state));
   }
-  Vec2 velocity(const State& state, std::size_t i) const {
-    return detail::lateral(stations_[i].getBodyOriginVelocity(state));
-  }
-  void applyAtOrigin(const State& state, std::size_t i, const Vec2& force,
-                     Vector_<SpatialVec>& bodyForces) const {
-    stations_[i].applyForceToBodyPoint(state, Vec3(0), detail::spatial(force), bodyForces);
-  }
   // Rotation of station i relative to station i+1 about z, in (-pi, pi].
   double twist(const State& state, std::size_t i) const {
-    const Rotation relative = ~stations_[i + 1].getBodyRotation(state) *
-                              stations_[i].getBodyRotation(state);
+    return twist(stations_[i].getBodyRotation(state), stations_[i + 1].getBodyRotation(state));
+  }
+  static double twist(const Rotation& station, const Rotation& next) {
+    const Rotation relative = ~next * station;
     const Mat33& m = relative.asMat33();
     return std::atan2(m(1, 0), m(0, 0));
   }
+  // The torsion law between a station and the next.
+  void torsion(const detail::BodyMotion& station, const detail::BodyMotion& next,
+               Vector_<SpatialVec>& bodyForces) const {
+    const double torque =
+        -d_.torsional_stiffness_N_m_rad * twist(station.rotation(), next.rotation()) -
+        d_.torsional_damping_N_m_s_rad *
+            (station.angularVelocity()[2] - next.angularVelocity()[2]);
+    station.applyBodyTorque(Vec3(0, 0, torque), bodyForces);
+    next.applyBodyTorque(Vec3(0, 0, -torque), bodyForces);
+  }
+  static Vec2 lateral(const Vec3& v) { return detail::lateral(v); }
 
   std::vector<MobilizedBody> stations_;
   ShaftCouplingDescription d_;
