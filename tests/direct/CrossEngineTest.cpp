@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/CrossEngineChecks.h"
 #include "rotordrop/direct/DirectEngine.h"
 #include "rotordrop/direct/DirectFormulation.h"
 #include "rotordrop/analysis/TrajectoryComparison.h"
@@ -127,6 +128,52 @@ TEST(CrossEngine, TrajectoriesHaveTheSameColumns) {
   const std::string header_b = csv_b.str().substr(0, csv_b.str().find('\n'));
   EXPECT_EQ(header_a, header_b);
   EXPECT_NE(header_a.find("contact1.slip_velocity"), std::string::npos) << header_a;
+}
+
+// The beams' bending moments (simulation beam_moments="on") on the
+// compressor rotor's drop (models/compressor/drop_both_ambs.xml, both AMBs
+// lost at 50 ms), up to its first impact. A moment is linear in its
+// element's node coordinates, on which the two engines agree to 1e-6 of the
+// clearance (the stations; the check of every flexible drop), so, as a
+// bearing's force above, it must agree to 2 k times that (1 mN m floor),
+// with k the end moment per unit lateral displacement of one end,
+// 6 E I / ((1 + Phi) L^2) from the element's section (docs/theory.md), and
+// twice that again for the other end and the slopes. (They agree to
+// 3e-5 N m of 240 N m.)
+TEST(CrossEngine, FlexibleDropBeamMomentsAgreeUpToTheFirstImpact) {
+  ModelDescription m = readModelFile(std::string(ROTORDROP_MODELS_DIR) + "/compressor/drop_both_ambs.xml",
+                                     {{"simulation.beam_moments", "on"},
+                                      {"simulation.accuracy", "1e-8"},
+                                      {"simulation.output_interval", "1e-5"},
+                                      {"simulation.end_time", "0.062"}});
+  const Trajectory simbody = simulateWithSimbody(m);
+  m.simulation.integrator = IntegratorKind::DormandPrinceAdaptive;
+  const Trajectory direct_run = simulateDirect(m);
+  ASSERT_EQ(simbody.channels, direct_run.channels);
+  const double clearance = m.ring_contacts.at(0).radial_clearance_m;
+  const double first_impact = expectEnginesAgreeUpToTheFirstImpact(m, simbody, direct_run, clearance);
+  ASSERT_TRUE(std::isfinite(first_impact));
+
+  const RotorMesh& mesh = m.rotor_meshes.at(0);
+  int moments = 0;
+  double largest = 0;
+  for (const auto& d : largestChannelDifferences(simbody, direct_run, first_impact)) {
+    if (d.column.find(".bending_moment_") == std::string::npos) continue;
+    // "rotor_e07.bending_moment_a": element 7.
+    const std::string owner = d.column.substr(0, d.column.find('.'));
+    const BeamElementMesh& element = mesh.elements.at(std::stoul(owner.substr(owner.rfind("_e") + 2)));
+    const auto& p = element.properties;
+    const double L = element.length_m, EI = p.youngs_modulus_Pa * p.second_moment_m4;
+    const double phi = 12 * EI / (p.shear_coefficient * p.shear_modulus_Pa * p.area_m2 * L * L);
+    const double stiffness = 6 * EI / ((1 + phi) * L * L);
+    EXPECT_LE(d.largest_difference, 2 * 2 * stiffness * 1e-6 * clearance + 1e-3)
+        << d.column << ": largest " << d.largest_magnitude << ", k " << stiffness;
+    largest = std::max(largest, d.largest_magnitude);
+    ++moments;
+  }
+  EXPECT_EQ(moments, 2 * static_cast<int>(mesh.elements.size()));
+  // The shaft does bend: its weight on the AMBs, then the fall.
+  EXPECT_GT(largest, 100.0);
 }
 
 // The other contact options, which the paper cases do not use: Hertz and

@@ -40,8 +40,9 @@ TEST(DescriptionDefaults, EveryBoundDefaultIsTheStructsDefault) {
   // controlled magnetic bearing 4, the drive 5, the race support's stop 2 and
   // the ball bearing 10; the failure's mode and axis 2 and the controlled
   // magnetic bearing's slew rate limit 1; the failure's trigger and delay 2;
-  // the controlled magnetic bearing's controller 1.
-  EXPECT_EQ(checked, 65);
+  // the controlled magnetic bearing's controller 1; the simulation's
+  // beam_moments 1.
+  EXPECT_EQ(checked, 66);
 }
 
 TEST(DescriptionDefaults, EveryDefaultedAttributeIsBoundOrCheckedHere) {

@@ -195,7 +195,7 @@ const FullModel kFlexibleFull = {
     {"ring_contact", {{"name", "c"}, {"rotor", "r"}, {"position", "0.1"}, {"race", "R"}, {"clearance", "2e-4"},
                       {"stiffness", "1e10"}, {"friction", "none"}}},
     {"perturbation", {{"time", "0.06"}, {"rotor", "r"}, {"position", "0.5"}, {"dx", "1e-6"}}},
-    {"simulation", {{"end_time", "0.1"}, {"output_interval", "1e-4"}}},
+    {"simulation", {{"end_time", "0.1"}, {"output_interval", "1e-4"}, {"beam_moments", "on"}}},
     {"drive", {{"name", "dr"}, {"rotor", "r"}, {"position", "0.5"}, {"windage", "1e-7"}}},
 };
 

@@ -13,6 +13,7 @@
 #include "RingContactElement.h"
 #include "rotordrop/model/DeclaredRanges.h"
 #include "rotordrop/model/StepSizeBound.h"
+#include "rotordrop/trajectory/ModelOutputChannels.h"
 
 namespace rotordrop::direct {
 namespace {
@@ -135,6 +136,14 @@ DirectFormulation::DirectFormulation(const ModelDescription& model) {
     element->declareChannels(channels_);
   }
   channel_first_.push_back(channels_.size());
+  beam_moments_ = model.simulation.beam_moments && shaft_.has_value();
+  if (beam_moments_)
+    for (const ShaftBeamElement& beam : shaft_->elements()) {
+      const std::string owner = beamElementOwner(model.rotors.front().name, beam.meshElement(),
+                                                 static_cast<std::size_t>(node_count_));
+      channels_.push_back({owner, "bending_moment_a", "N m"});
+      channels_.push_back({owner, "bending_moment_b", "N m"});
+    }
   for (const auto& h : housings_) {
     channels_.push_back({h.name, "x", "m"});
     channels_.push_back({h.name, "y", "m"});
@@ -231,6 +240,12 @@ void DirectFormulation::writeChannels(const Eigen::VectorXd& y, double* out) con
       channel_elements_[e]->writeChannels(state, first);
   }
   std::size_t next = channel_first_.back();
+  if (beam_moments_)
+    for (const ShaftBeamElement& beam : shaft_->elements()) {
+      const BeamEndMoments moments = beam.endMoments(beamCoordinates(beam, y).lateral);
+      out[next++] = moments.a_N_m;
+      out[next++] = moments.b_N_m;
+    }
   for (int h = 0; h < housingCount(); ++h, next += 4)
     for (int i = 0; i < 4; ++i) out[next + i] = y[housingOffset(h) + i];
 }

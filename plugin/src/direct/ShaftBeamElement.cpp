@@ -56,6 +56,11 @@ BeamElasticEnergy ShaftBeamElement::elasticEnergy(const BeamCoordinates& q) cons
   return out;
 }
 
+BeamEndMoments ShaftBeamElement::endMoments(const ElementVector& d) const {
+  const ElementVector load = matrices_.stiffness * d;
+  return {load.segment<2>(kDofThetaX).norm(), load.segment<2>(kDofsPerNode + kDofThetaX).norm()};
+}
+
 void ShaftBeamElement::scatterLateral(const ElementMatrix& local, Eigen::MatrixXd& global) const {
   for (int j = 0; j < 8; ++j)
     for (int i = 0; i < 8; ++i) global(dof_map_.lateral(i), dof_map_.lateral(j)) += local(i, j);

@@ -46,6 +46,8 @@ void requireDeclaredRanges(const ModelDescription& model) {
   forEachUnstoredDescription(model, [](const auto& description, const std::string& name) {
     requireDeclaredRanges(description, name);
   });
+  if (const auto problem = checkBeamMoments(model))
+    throw std::invalid_argument("<simulation>: " + problem->attribute + " " + problem->message);
 }
 
 }  // namespace rotordrop

@@ -310,6 +310,15 @@ Problem checkSimulation(const SimulationSettings& simulation, const QuotedValues
   return std::nullopt;
 }
 
+Problem checkBeamMoments(const ModelDescription& model) {
+  if (!model.simulation.beam_moments) return std::nullopt;
+  for (const auto& mesh : model.rotor_meshes)
+    if (!mesh.elements.empty()) return std::nullopt;
+  return DescriptionProblem{"beam_moments",
+                            "is \"on\", but the model has no beam elements (its rotor is the lumped "
+                            "<station> form); expected beam_moments=\"off\", or a flexible <rotor>"};
+}
+
 namespace {
 
 using TypeErasedCheck = std::function<Problem(const void*, const QuotedValues&)>;

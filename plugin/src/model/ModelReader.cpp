@@ -701,6 +701,7 @@ class Converter {
     checkHousings(model);
     checkFailureChannels(model);
     checkOutputSize(model, source_file);
+    requireBeamElements(model, source_file);
     // Without a rotor there is nothing to drop: such a file runs and reports
     // nothing but NaN.
     if (model.stations.empty())
@@ -1636,6 +1637,17 @@ class Converter {
       throw ModelError(source_file, 0, "the default <simulation> " + message);
     const ElementValues values(*element);
     throw values.error(element->find("output_interval") ? "output_interval" : "end_time", message);
+  }
+
+  /// checkBeamMoments at the line of <simulation beam_moments> (or of the
+  /// <set> that switched it on).
+  void requireBeamElements(const ModelDescription& model, const std::string& source_file) const {
+    const std::optional<DescriptionProblem> problem = checkBeamMoments(model);
+    if (!problem) return;
+    for (const auto& element : flat_.elements)
+      if (element.schema->name == "simulation") WrittenValues(ElementValues(element)).require(problem);
+    throw ModelError(source_file, 0,
+                     "the default <simulation> attribute '" + problem->attribute + "' " + problem->message);
   }
 
   const FlatModel& flat_;

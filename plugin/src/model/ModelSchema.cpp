@@ -356,6 +356,15 @@ AttributeSchema dissipationChannelsAttribute() {
   return attribute;
 }
 
+AttributeSchema beamMomentsAttribute() {
+  AttributeSchema attribute =
+      choice("beam_moments", {"on", "off"},
+             "also output each beam element's bending moment at both its ends (flexible "
+             "<rotor> only; docs/results-format.md)");
+  attribute.default_value = "off";
+  return attribute;
+}
+
 std::vector<ElementSchema> buildSchema() {
   std::vector<ElementSchema> schema;
 
@@ -824,7 +833,8 @@ std::vector<ElementSchema> buildSchema() {
                               "output samples are interpolated within the steps"),
                      kPositive, "a step"),
               &SimulationSettings::fixed_step_s),
-        bound(dissipationChannelsAttribute(), &SimulationSettings::dissipation_channels)},
+        bound(dissipationChannelsAttribute(), &SimulationSettings::dissipation_channels),
+        bound(beamMomentsAttribute(), &SimulationSettings::beam_moments)},
        "integration settings"});
 
   // The AMB as the controlled actuator it is (issue 9): force law, PID

@@ -492,6 +492,12 @@ void SimbodyRotorModel::sampleChannels(const State& state, std::vector<double>& 
       values[v++] = -load.friction_torque_N_m * load.spin_rad_s;
     }
   }
+  if (model_.simulation.beam_moments)
+    for (const auto& beam : beams_) {
+      const TimoshenkoBeam::EndMoments moments = beam.calcEndMoments(state);
+      values[v++] = moments.a_N_m;
+      values[v++] = moments.b_N_m;
+    }
   // A housing's mass centre is its body origin (no unbalance), so its
   // coordinates are the node's.
   for (const auto& housing : housings_) {

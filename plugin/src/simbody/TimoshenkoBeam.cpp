@@ -116,6 +116,12 @@ class TimoshenkoBeamImplementation : public Force::Custom::Implementation {
     a_.applyBodyTorque(state, -torque_on_b, bodyForces);
   }
 
+  TimoshenkoBeam::EndMoments endMoments(const State& state) const {
+    const TimoshenkoBeam::Deformation d = deformation(state);
+    const Vec4 f_xz = bending_ * d.xz, f_yz = bending_ * d.yz;
+    return {std::hypot(f_xz[1], f_yz[1]), std::hypot(f_xz[3], f_yz[3])};
+  }
+
   Real calcPotentialEnergy(const State& state) const override {
     const TimoshenkoBeam::Deformation d = deformation(state);
     return 0.5 * (~d.xz * (bending_ * d.xz) + ~d.yz * (bending_ * d.yz)) +
@@ -184,6 +190,10 @@ TimoshenkoBeam::TimoshenkoBeam(GeneralForceSubsystem& forces, const MobilizedBod
 
 TimoshenkoBeam::Deformation TimoshenkoBeam::calcDeformation(const State& state) const {
   return static_cast<const TimoshenkoBeamImplementation&>(getImplementation()).deformation(state);
+}
+
+TimoshenkoBeam::EndMoments TimoshenkoBeam::calcEndMoments(const State& state) const {
+  return static_cast<const TimoshenkoBeamImplementation&>(getImplementation()).endMoments(state);
 }
 
 double TimoshenkoBeam::calcPotentialEnergy(const State& state) const {

@@ -1,5 +1,6 @@
 #include "rotordrop/trajectory/ModelOutputChannels.h"
 
+#include <algorithm>
 #include <iterator>
 
 namespace rotordrop {
@@ -31,6 +32,14 @@ constexpr ChannelKind kBallBearing[] = {{"force_x", "N"},
                                         {"loaded_balls", "1"}};
 // Only race supports with a housing stop have it (old models keep their channels).
 constexpr ChannelKind kHousingStop[] = {{"stop_force", "N"}};
+// With simulation beam_moments="on": per beam element, at its node a and b.
+constexpr ChannelKind kBeamMoments[] = {{"bending_moment_a", "N m"}, {"bending_moment_b", "N m"}};
+
+std::size_t beamElementCount(const ModelDescription& model) {
+  std::size_t count = 0;
+  for (const auto& mesh : model.rotor_meshes) count += mesh.elements.size();
+  return count;
+}
 
 std::size_t stopCount(const ModelDescription& model) {
   std::size_t count = 0;
@@ -67,8 +76,22 @@ std::vector<OutputChannel> modelOutputChannels(const ModelDescription& model) {
     addGroup(model.ring_contacts, kContactDissipation, channels);
     addGroup(model.ball_bearings, kBallBearingDissipation, channels);
   }
+  if (model.simulation.beam_moments)
+    for (std::size_t r = 0; r < model.rotor_meshes.size(); ++r) {
+      const RotorMesh& mesh = model.rotor_meshes[r];
+      for (std::size_t e = 0; e < mesh.elements.size(); ++e)
+        for (const auto& kind : kBeamMoments)
+          channels.push_back({beamElementOwner(model.rotors.at(r).name, e, mesh.nodes.size()),
+                              kind.quantity, kind.unit});
+    }
   addGroup(model.housings, kHousing, channels);
   return channels;
+}
+
+std::string beamElementOwner(const std::string& rotor, std::size_t element, std::size_t node_count) {
+  const std::string digits = std::to_string(element);
+  const std::size_t width = std::to_string(node_count).size();
+  return rotor + "_e" + std::string(width - std::min(width, digits.size()), '0') + digits;
 }
 
 std::size_t modelEnergyChannelCount(const ModelDescription& model) {
@@ -95,7 +118,8 @@ std::size_t modelOutputChannelCount(const ModelDescription& model) {
                     std::size(kBallBearingDissipation) * model.ball_bearings.size()
               : 0) +
          std::size(kBallBearing) * model.ball_bearings.size() +
-         std::size(kHousingStop) * stopCount(model);
+         std::size(kHousingStop) * stopCount(model) +
+         (model.simulation.beam_moments ? std::size(kBeamMoments) * beamElementCount(model) : 0);
 }
 
 }  // namespace rotordrop

@@ -208,9 +208,12 @@ class DirectFormulation {
   /// order both engines report them (docs/results-format.md): each
   /// magnetic bearing's force_x, force_y [N] on the rotor, each fluid-film
   /// bearing's, each race support's force_x, force_y [N] on the race and
-  /// drag_torque [N m], each mount's force_x, force_y [N] on the housing,
-  /// then each housing's x, y [m], tilt_x, tilt_y [rad]. A failed element
-  /// reports zeros.
+  /// drag_torque [N m], each mount's force_x, force_y [N] on the housing
+  /// and the other elements' in DirectElementFactory's order; with
+  /// simulation beam_moments each shaft element's bending_moment_a,
+  /// bending_moment_b [N m] (ShaftBeamElement::endMoments); then each
+  /// housing's x, y [m], tilt_x, tilt_y [rad]. A failed element reports
+  /// zeros.
   const std::vector<OutputChannel>& channels() const { return channels_; }
   /// The values of channels() at state y into out (channels().size()
   /// entries); does not allocate.
@@ -295,7 +298,8 @@ class DirectFormulation {
   std::vector<const DirectElement*> channel_elements_;
   std::vector<const RingContactElement*> contacts_;
   std::vector<OutputChannel> channels_;
-  std::vector<std::size_t> channel_first_;  // per channel element, then the housings' first
+  std::vector<std::size_t> channel_first_;  // per channel element, then the beams' first
+  bool beam_moments_ = false;               // the beams' channels follow, then the housings'
   // Generalized forces (Q_x, Q_y, Q_theta) per body, preallocated so that
   // derivatives() never allocates; mutable because it is scratch space.
   mutable Eigen::VectorXd generalized_force_;

@@ -70,6 +70,12 @@ struct BeamElasticEnergy {
   double torsion_J = 0;  // 1/2 k_t (phi_a - phi_b)^2
 };
 
+/// Magnitude of an element's elastic bending moment at each end [N m].
+struct BeamEndMoments {
+  double a_N_m = 0;  // at node a
+  double b_N_m = 0;  // at node b
+};
+
 /// A Timoshenko shaft element between two consecutive nodes of a rotor mesh,
 /// with stiffness-proportional material damping C = beta K (beta the
 /// section's stiffness_damping_s, in bending and in torsion), its mass and
@@ -121,6 +127,10 @@ class ShaftBeamElement {
   BeamForce generalizedForce(const BeamCoordinates& q) const;
   /// Its elastic energy at its coordinates.
   BeamElasticEnergy elasticEnergy(const BeamCoordinates& q) const;
+  /// Its bending moment at each end at lateral coordinates d: the moments
+  /// on the tilts of K d (the load that holds the element in d; material
+  /// damping left out), |(M_x, M_y)| per end. Does not allocate.
+  BeamEndMoments endMoments(const ElementVector& d) const;
 
   /// Adds an 8 x 8 matrix on the element's lateral DOFs (one of its own, or
   /// any other in the same DOF order) into a rotor's lateral matrix through

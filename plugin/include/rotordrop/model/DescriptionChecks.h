@@ -102,6 +102,12 @@ std::optional<DescriptionProblem> checkFailure(const FailureEvent& failure, cons
 std::optional<DescriptionProblem> checkSimulation(const SimulationSettings& simulation,
                                                   const QuotedValues& quoted);
 
+/// beam_moments only on a model with beam elements (a flexible rotor's
+/// mesh): on the lumped form it would add nothing, which is refused rather
+/// than passed silently. A check across the settings and the rotor, so not
+/// one of checkDescription's.
+std::optional<DescriptionProblem> checkBeamMoments(const ModelDescription& model);
+
 /// The check of descriptions of type `owner` applied to `description`; no
 /// problem for a type without checks of its own.
 std::optional<DescriptionProblem> checkDescription(std::type_index owner, const void* description,

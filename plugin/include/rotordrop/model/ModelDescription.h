@@ -394,6 +394,11 @@ struct SimulationSettings {
   /// normal_force, and their energies. Off by default, so that older
   /// models keep their columns.
   bool dissipation_channels = false;
+  /// Output each Timoshenko beam element's bending moment at both its ends
+  /// (docs/results-format.md). Only for a flexible rotor (the lumped form
+  /// has no beams: checkBeamMoments); off by default, so that older models
+  /// keep their columns.
+  bool beam_moments = false;
   int source_line = 0;
 };
 

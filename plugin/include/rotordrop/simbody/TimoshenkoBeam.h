@@ -75,7 +75,19 @@ class TimoshenkoBeam : public SimTK::Force::Custom {
                  const Properties& properties);
   TimoshenkoBeam() = default;
 
+  /// Magnitude of the elastic bending moment at each end [N m]: per plane the
+  /// end moments of K d (rows 2 and 4 of the force that holds the element in
+  /// its deformation d, material damping left out), the two planes combined
+  /// as |M| = sqrt(M_xz^2 + M_yz^2). End a is at node a.
+  struct EndMoments {
+    double a_N_m = 0;
+    double b_N_m = 0;
+  };
+
   Deformation calcDeformation(const SimTK::State& state) const;
+  /// The end moments at the state's deformation (Stage::Position), from the
+  /// same deformation measures and stiffness as the force.
+  EndMoments calcEndMoments(const SimTK::State& state) const;
   /// Elastic energy 1/2 d^T K d + 1/2 (G J / L) phi^2 (Stage::Position).
   double calcPotentialEnergy(const SimTK::State& state) const;
   /// The bending stiffness matrix of one plane (the closed form above).

@@ -3,6 +3,7 @@
 // fill them (docs/results-format.md, "Element channels").
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "rotordrop/model/ModelDescription.h"
@@ -27,13 +28,24 @@ namespace rotordrop {
 /// race_support drag_power [W] (-torque times the race spin) and per
 /// ring_contact friction_power [W] (|F_t v_slip|) and normal_force [N] and
 /// per ball_bearing friction_power [W] (-friction torque times the inner
-/// race's spin relative to the outer race); per
+/// race's spin relative to the outer race); with simulation
+/// beam_moments="on", per beam element of each flexible rotor (in mesh
+/// order, owner beamElementOwner) bending_moment_a, bending_moment_b [N m]
+/// (the magnitude of its elastic bending moment, both planes combined, at
+/// its first and second node); per
 /// housing x, y [m], tilt_x, tilt_y [rad] (its mass centre). Each group in
 /// model order; forces in the stator's axes. A new element kind's group
 /// goes after the last element group (before the housings, which the
 /// direct engine's formulation writes itself), so that older models keep
 /// their channels.
 std::vector<OutputChannel> modelOutputChannels(const ModelDescription& model);
+
+/// The owner of beam element `element` of a rotor whose mesh has node_count
+/// nodes: "rotor_e03", zero-padded to the width of the node stations' names
+/// ("rotor_n03"), so that element k is the one between nodes k and k + 1 and
+/// the names sort in axial order. Both engines name their beams' channels
+/// with it.
+std::string beamElementOwner(const std::string& rotor, std::size_t element, std::size_t node_count);
 
 /// modelOutputChannels(model).size(), without building the list.
 std::size_t modelOutputChannelCount(const ModelDescription& model);
