@@ -927,7 +927,8 @@ std::vector<ElementSchema> buildSchema() {
                        "drive torque T_d about +z (at t = 0 when ramped)"),
               &DriveDescription::torque_N_m),
         ranged(derived("end_torque", K::Torque, "torque",
-                       "T_d at the end of the ramp, held after it; needs ramp_time > 0"),
+                       "T_d at the end of the ramp, held after it; if it differs from torque, "
+                       "it needs ramp_time > 0"),
                kAnySign, "a torque"),
         bound(ranged(optional("ramp_time", K::Time, "0",
                               "duration of the linear ramp of T_d from torque to end_torque; 0: "
