@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "Command.h"
+#include "rotordrop/analysis/BendingMomentFigure.h"
 #include "rotordrop/analysis/GnuplotFigures.h"
 #include "rotordrop/analysis/TouchdownFigure.h"
+#include "rotordrop/model/ModelReader.h"
 
 namespace rotordrop::app {
 namespace {
@@ -16,7 +18,8 @@ std::string description() {
   std::string text =
       "\n"
       "Draws the drop from the results folder that 'rotordrop run MODEL --out\n"
-      "RESULTS_DIR' wrote (summary.json and trajectory.csv), in two figures.\n"
+      "RESULTS_DIR' wrote (summary.json and trajectory.csv), in two figures (three\n"
+      "with bending moment channels).\n"
       "\n"
       "drop_figure: the paper's layout, one row per rotor station:\n"
       "  orbit before the drop | orbit after the drop with the clearance circle |\n"
@@ -37,6 +40,13 @@ std::string description() {
       "zoom shows the output samples (a finer simulation.output_interval\n"
       "resolves the impact better).\n"
       "\n"
+      "bending_moment_figure (only for a run with simulation beam_moments=\"on\"):\n"
+      "  the beams' bending moment |M| [N m] against the axial position [mm]:\n"
+      "  the largest over the run at each element end and the levitated state\n"
+      "  before the first failure, the bearings and ring contacts marked. The\n"
+      "  positions come from the model file summary.json names (source_file),\n"
+      "  read again without the run's --set overrides.\n"
+      "\n"
       "Orbits are drawn with gravity pointing down the page; units um, s, kN,\n"
       "rpm, Hz, m/s. The titles name the case, its key parameters and the engine.\n"
       "\n"
@@ -46,7 +56,9 @@ std::string description() {
       "  touchdown_figure.dat, touchdown_spectrum.dat   gnuplot scripts and their\n"
       "                   data: restyle a script and rerun 'gnuplot SCRIPT' there\n"
       "  PANEL_CONTACT.{png,svg,pdf}, touchdown_panels.gp   with --panel\n"
-      "  gnuplot.log, touchdown_figure.log, touchdown_panels.log   what gnuplot printed\n"
+      "  bending_moment_figure.{png,svg,pdf,gp,dat}   with bending moment channels\n"
+      "  gnuplot.log, touchdown_figure.log, touchdown_panels.log,\n"
+      "  bending_moment_figure.log   what gnuplot printed\n"
       "\n"
       "Needs gnuplot (with the pngcairo, svg and pdfcairo terminals; Debian's\n"
       "gnuplot-nox has them) on PATH. Exit status 1 if the folder is incomplete\n"
@@ -79,6 +91,19 @@ std::function<int()> setupPlot(CLI::App& app) {
       std::cout << "wrote " << files.png << ", " << files.svg << " and " << files.pdf
                 << " (script " << files.script << ")\n";
       for (const auto& figure : files.other_figures) std::cout << "wrote " << figure << '\n';
+      // The model is read only for a folder with moment channels, which
+      // need its mesh for the positions.
+      const BendingMomentFigureFiles moments = drawBendingMomentFigure(*results_dir, [&] {
+        const std::string model_file = summaryModelFile(summaryPath(*results_dir));
+        try {
+          if (model_file.empty()) throw std::runtime_error("summary.json names no model file");
+          return rotorMomentLayout(readModelFile(model_file));
+        } catch (const std::exception& error) {
+          throw FigureError("bending moment figure: the axial positions come from the run's model (" +
+                            printableText(model_file) + "), which cannot be read: " + error.what());
+        }
+      });
+      for (const auto& figure : moments.figures) std::cout << "wrote " << figure << '\n';
       return kExitSuccess;
     } catch (const FigureError& error) {
       std::cerr << "rotordrop plot: " << error.what() << '\n';

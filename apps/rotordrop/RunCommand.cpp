@@ -11,6 +11,7 @@
 #include "FailureHints.h"
 #include "ProgressBar.h"
 #include "ResultsFolder.h"
+#include "rotordrop/analysis/BendingMomentFigure.h"
 #include "rotordrop/analysis/GnuplotFigures.h"
 #include "rotordrop/analysis/RunSummary.h"
 #include "rotordrop/direct/DirectEngine.h"
@@ -35,7 +36,9 @@ time and writes the results into a folder:
                   per window, spins at the end, wall time and steps taken
   figures         with --plot: drop_figure.png and touchdown_figure.png (and
                   .svg, .pdf) with their gnuplot scripts (.gp) and data
-                  (.dat), as 'rotordrop plot' draws them (see its --help)
+                  (.dat), as 'rotordrop plot' draws them (see its --help);
+                  with simulation.beam_moments=on also
+                  bending_moment_figure.png (|M| along the rotor)
 A short summary with a verdict per bearing is printed to stdout.
 
 The folder is written as a unit: the run writes into a private folder beside
@@ -140,7 +143,10 @@ int runCommand(const RunOptions& options) {
                                       : simulateWithSimbody(model, progress.callback());
   };
   steps.metrics = [&](const Trajectory& trajectory) { return computeDropMetrics(model, trajectory); };
-  steps.draw_figures = [](const std::string& dir) { drawDropFigures(dir); };
+  steps.draw_figures = [&model](const std::string& dir) {
+    drawDropFigures(dir);
+    drawBendingMomentFigure(dir, [&model] { return rotorMomentLayout(model); });
+  };
   return executeRun(model, settings, steps, std::cout, std::cerr);
 }
 
@@ -296,7 +302,8 @@ int executeRun(const ModelDescription& model, const RunSettings& settings, const
     printRunSummary(out, model, trajectory, metrics);
     out << "results: " << shown << "/{trajectory.csv,summary.json}\n";
     if (settings.plot && figure_error.empty())
-      out << "figures: " << shown << "/{drop_figure,touchdown_figure}.{png,svg,pdf}\n";
+      out << "figures: " << shown << "/{drop_figure,touchdown_figure"
+          << (model.simulation.beam_moments ? ",bending_moment_figure" : "") << "}.{png,svg,pdf}\n";
   }
   int code = reportValidityWarnings(metrics.warnings, settings.strict, err);
   if (!figure_error.empty()) {
