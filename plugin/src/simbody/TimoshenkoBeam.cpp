@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "AxialFrameKinematics.h"
+
 namespace rotordrop {
 
 using namespace SimTK;
@@ -31,14 +33,13 @@ class TimoshenkoBeamImplementation : public Force::Custom::Implementation {
         bending_(TimoshenkoBeam::bendingStiffness(properties)),
         torsion_(TimoshenkoBeam::torsionalStiffness(properties)) {}
 
-  NodeKinematics kinematics(const State& state, const MobilizedBody& node,
-                            bool with_rates) const {
-    const Rotation& R_GR = reference_.getBodyRotation(state);
-    const Vec3& o_R = reference_.getBodyOriginLocation(state);
+  // Each body is read from the State once per evaluation (BodyPose,
+  // BodyMotion): a beam element used about 25 lookups of its three bodies.
+  NodeKinematics kinematics(const detail::BodyPose& reference, const detail::BodyPose& node) const {
+    const Rotation& R_GR = reference.rotation();
     NodeKinematics k;
-    const Vec3 offset_G = node.getBodyOriginLocation(state) - o_R;
-    k.position = ~R_GR * offset_G;
-    k.axis = ~R_GR * Vec3(node.getBodyRotation(state).z());
+    k.position = ~R_GR * (node.origin() - reference.origin());
+    k.axis = ~R_GR * Vec3(node.rotation().z());
     const Vec3& n = k.axis;
     // s_x = asin(n_x): d/dn = (1/sqrt(1 - n_x^2), 0, 0)
     const double nx = std::clamp(n[0], -1.0, 1.0);
@@ -47,15 +48,20 @@ class TimoshenkoBeamImplementation : public Force::Custom::Implementation {
     // s_y = atan2(n_y, n_z): d/dn = (0, n_z, -n_y) / (n_y^2 + n_z^2)
     k.slope_y = std::atan2(n[1], n[2]);
     k.grad_y = Vec3(0, n[2], -n[1]) / (n[1] * n[1] + n[2] * n[2]);
-    if (with_rates) {
-      const Vec3& w_R = reference_.getBodyAngularVelocity(state);
-      k.velocity = ~R_GR * (node.getBodyOriginVelocity(state) -
-                            reference_.getBodyOriginVelocity(state) - w_R % offset_G);
-      k.angular_velocity = ~R_GR * (node.getBodyAngularVelocity(state) - w_R);
-      const Vec3 axis_rate = k.angular_velocity % n;
-      k.slope_x_rate = ~k.grad_x * axis_rate;
-      k.slope_y_rate = ~k.grad_y * axis_rate;
-    }
+    return k;
+  }
+  NodeKinematics kinematics(const detail::BodyMotion& reference,
+                            const detail::BodyMotion& node) const {
+    NodeKinematics k = kinematics(static_cast<const detail::BodyPose&>(reference),
+                                  static_cast<const detail::BodyPose&>(node));
+    const Rotation& R_GR = reference.rotation();
+    const Vec3 offset_G = node.origin() - reference.origin();
+    const Vec3& w_R = reference.angularVelocity();
+    k.velocity = ~R_GR * (node.originVelocity() - reference.originVelocity() - w_R % offset_G);
+    k.angular_velocity = ~R_GR * (node.angularVelocity() - w_R);
+    const Vec3 axis_rate = k.angular_velocity % k.axis;
+    k.slope_x_rate = ~k.grad_x * axis_rate;
+    k.slope_y_rate = ~k.grad_y * axis_rate;
     return k;
   }
 
@@ -63,9 +69,8 @@ class TimoshenkoBeamImplementation : public Force::Custom::Implementation {
     double angle = 0;
     Vec3 gradient_in_a;  // d(angle) / d(rotation vector of b) in a's frame
   };
-  Twist twist(const State& state) const {
-    const Rotation& R_Ga = a_.getBodyRotation(state);
-    const Mat33 M = (~R_Ga * b_.getBodyRotation(state)).asMat33();
+  static Twist twist(const Rotation& R_Ga, const Rotation& R_Gb) {
+    const Mat33 M = (~R_Ga * R_Gb).asMat33();
     const double S = M(1, 0) - M(0, 1), C = M(0, 0) + M(1, 1);
     Twist t;
     t.angle = std::atan2(S, C);
@@ -77,18 +82,20 @@ class TimoshenkoBeamImplementation : public Force::Custom::Implementation {
   }
 
   TimoshenkoBeam::Deformation deformation(const State& state) const {
-    const NodeKinematics ka = kinematics(state, a_, false), kb = kinematics(state, b_, false);
+    const detail::BodyPose reference(state, reference_), a(state, a_), b(state, b_);
+    const NodeKinematics ka = kinematics(reference, a), kb = kinematics(reference, b);
     TimoshenkoBeam::Deformation d;
     d.xz = Vec4(ka.position[0], ka.slope_x, kb.position[0], kb.slope_x);
     d.yz = Vec4(ka.position[1], ka.slope_y, kb.position[1], kb.slope_y);
-    d.twist_rad = twist(state).angle;
+    d.twist_rad = twist(a.rotation(), b.rotation()).angle;
     return d;
   }
 
   void calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                  Vector&) const override {
     const double beta = properties_.stiffness_damping_s;
-    const NodeKinematics ka = kinematics(state, a_, true), kb = kinematics(state, b_, true);
+    const detail::BodyMotion reference(state, reference_), a(state, a_), b(state, b_);
+    const NodeKinematics ka = kinematics(reference, a), kb = kinematics(reference, b);
     const Vec4 d_xz(ka.position[0], ka.slope_x, kb.position[0], kb.slope_x);
     const Vec4 d_yz(ka.position[1], ka.slope_y, kb.position[1], kb.slope_y);
     const Vec4 rate_xz(ka.velocity[0], ka.slope_x_rate, kb.velocity[0], kb.slope_x_rate);
@@ -96,24 +103,22 @@ class TimoshenkoBeamImplementation : public Force::Custom::Implementation {
     const Vec4 Q_xz = -(bending_ * (d_xz + beta * rate_xz));
     const Vec4 Q_yz = -(bending_ * (d_yz + beta * rate_yz));
 
-    const Rotation& R_GR = reference_.getBodyRotation(state);
-    auto apply = [&](const MobilizedBody& node, const NodeKinematics& k, double Fx, double Fy,
+    const Rotation& R_GR = reference.rotation();
+    auto apply = [&](const detail::BodyMotion& node, const NodeKinematics& k, double Fx, double Fy,
                      double Q_sx, double Q_sy) {
-      node.applyForceToBodyPoint(state, Vec3(0), R_GR * Vec3(Fx, Fy, 0), bodyForces);
+      node.applyForceToBodyPoint(Vec3(0), R_GR * Vec3(Fx, Fy, 0), bodyForces);
       const Vec3 moment = Q_sx * (k.axis % k.grad_x) + Q_sy * (k.axis % k.grad_y);
-      node.applyBodyTorque(state, R_GR * moment, bodyForces);
+      node.applyBodyTorque(R_GR * moment, bodyForces);
     };
-    apply(a_, ka, Q_xz[0], Q_yz[0], Q_xz[1], Q_yz[1]);
-    apply(b_, kb, Q_xz[2], Q_yz[2], Q_xz[3], Q_yz[3]);
+    apply(a, ka, Q_xz[0], Q_yz[0], Q_xz[1], Q_yz[1]);
+    apply(b, kb, Q_xz[2], Q_yz[2], Q_xz[3], Q_yz[3]);
 
-    const Twist t = twist(state);
-    const Rotation& R_Ga = a_.getBodyRotation(state);
-    const Vec3 gradient_G = R_Ga * t.gradient_in_a;
-    const double twist_rate =
-        ~gradient_G * (b_.getBodyAngularVelocity(state) - a_.getBodyAngularVelocity(state));
+    const Twist t = twist(a.rotation(), b.rotation());
+    const Vec3 gradient_G = a.rotation() * t.gradient_in_a;
+    const double twist_rate = ~gradient_G * (b.angularVelocity() - a.angularVelocity());
     const Vec3 torque_on_b = -torsion_ * (t.angle + beta * twist_rate) * gradient_G;
-    b_.applyBodyTorque(state, torque_on_b, bodyForces);
-    a_.applyBodyTorque(state, -torque_on_b, bodyForces);
+    b.applyBodyTorque(torque_on_b, bodyForces);
+    a.applyBodyTorque(-torque_on_b, bodyForces);
   }
 
   TimoshenkoBeam::EndMoments endMoments(const State& state) const {
