@@ -7,12 +7,14 @@
 #include <malloc.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "rotordrop/model/ModelReader.h"
 #include "rotordrop/model/ModelSchema.h"
+#include "rotordrop/trajectory/ModelOutputChannels.h"
 #include "rotordrop/trajectory/Trajectory.h"
 
 namespace rotordrop {
@@ -323,6 +325,74 @@ TEST(Ranges, TheFullModelsAreValidAndWriteEveryAttributeOfTheSchema) {
           for (const auto& [name, value] : attributes)
             written = written || (element == schema.name && name == attribute.name);
       EXPECT_TRUE(written) << schema.name << "." << attribute.name << " is not in the full model";
+    }
+  }
+}
+
+// docs/results-format.md's table of element channels, as groups: each run
+// of rows with the same element cell (e.g. the race support's force and
+// drag_torque rows), its element tag and its columns in the rows' order.
+struct DocumentedGroup {
+  std::string element_cell, tag;
+  std::vector<std::string> columns;
+};
+
+std::vector<DocumentedGroup> documentedChannelGroups() {
+  std::ifstream in(std::string(ROTORDROP_SOURCE_DIR) + "/docs/results-format.md");
+  std::vector<DocumentedGroup> groups;
+  bool in_table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| element | columns | unit | meaning |", 0) == 0) {
+      in_table = true;
+      continue;
+    }
+    if (!in_table || line.rfind("|---", 0) == 0) continue;
+    if (line.empty() || line[0] != '|') break;
+    const std::size_t second = line.find(" | ", 1), third = line.find(" | ", second + 3);
+    const std::string element_cell = line.substr(2, second - 2);
+    const std::string columns_cell = line.substr(second + 3, third - second - 3);
+    if (groups.empty() || groups.back().element_cell != element_cell) {
+      const std::size_t tag_start = element_cell.find("`<") + 2;
+      groups.push_back({element_cell, element_cell.substr(tag_start, element_cell.find(">`") - tag_start), {}});
+    }
+    for (std::size_t open = columns_cell.find('`'); open != std::string::npos;) {
+      const std::size_t close = columns_cell.find('`', open + 1);
+      groups.back().columns.push_back(columns_cell.substr(open + 1, close - open - 1));
+      open = columns_cell.find('`', close + 1);
+    }
+  }
+  return groups;
+}
+
+// The full models hold every element kind between them, so their channels
+// check the documented order: each element's channels are one documented
+// group's columns in its order, and the groups come in the table's order.
+TEST(OutputChannels, TheFullModelsChannelsComeInTheDocumentedOrder) {
+  const std::vector<DocumentedGroup> groups = documentedChannelGroups();
+  ASSERT_GT(groups.size(), 10u) << "docs/results-format.md's channel table not found";
+  for (const FullModel* full : kEveryAttribute) {
+    const ModelDescription model = readModelString(everyAttributeModel(*full, 0, "", ""), "full.xml");
+    std::map<std::string, std::string> tag_of;
+    for (const auto& [tag, attributes] : *full)
+      for (const auto& [name, value] : attributes)
+        if (name == "name") tag_of[value] = tag;
+    for (std::size_t r = 0; r < model.rotor_meshes.size(); ++r)
+      for (std::size_t e = 0; e < model.rotor_meshes[r].elements.size(); ++e)
+        tag_of[beamElementOwner(model.rotors.at(r).name, e, model.rotor_meshes[r].nodes.size())] = "rotor";
+    const std::vector<OutputChannel> channels = modelOutputChannels(model);
+    std::size_t g = 0;
+    for (std::size_t i = 0; i < channels.size();) {
+      const std::string owner = channels[i].owner, tag = tag_of[owner];
+      while (g < groups.size() &&
+             !(groups[g].tag == tag && groups[g].columns.front() == channels[i].quantity))
+        ++g;
+      ASSERT_LT(g, groups.size()) << owner << "." << channels[i].quantity << " (<" << tag
+                                  << ">) is not documented, or not in the documented order";
+      for (const std::string& column : groups[g].columns) {
+        ASSERT_LT(i, channels.size()) << owner << " lacks " << column;
+        EXPECT_EQ(channels[i].owner + "." + channels[i].quantity, owner + "." + column);
+        ++i;
+      }
     }
   }
 }
