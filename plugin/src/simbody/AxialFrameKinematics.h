@@ -133,12 +133,6 @@ inline FrameLateralMotion frameLateralMotion(const BodyMotion& body,
                            frame.angular_velocity % offset;
   return {lateral(~frame.orientation * offset), lateral(~frame.orientation * rate)};
 }
-inline FrameLateralMotion frameLateralMotion(const SimTK::State& state,
-                                             const SimTK::MobilizedBody& body,
-                                             const SimTK::Vec3& station_in_body,
-                                             const AxialFrame& frame) {
-  return frameLateralMotion(BodyMotion(state, body), station_in_body, frame);
-}
 
 inline SimTK::Vec2 frameLateralPosition(const BodyPose& body, const SimTK::Vec3& station_in_body,
                                         const AxialFrame& frame) {
