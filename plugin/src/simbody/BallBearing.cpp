@@ -47,10 +47,9 @@ class BallBearingImplementation : public FailableForceImplementation {
       // engine's generalized forces on its x, y and spin).
       outer_race_.applyForceToBodyPoint(state, Vec3(0), -force, bodyForces);
       outer_race_.applyBodyTorque(state, -load.friction_torque_N_m * axis, bodyForces);
-    } else if (!housing_.isGround()) {
-      housing_.applyForceToBodyPoint(
-          state, housing_.findStationAtGroundPoint(state, race.origin()), -force, bodyForces);
-      housing_.applyBodyTorque(state, -load.friction_torque_N_m * axis, bodyForces);
+    } else if (const detail::BodyPose housing(state, housing_); !housing.isGround()) {
+      housing.applyForceToBodyPoint(housing.stationAtGroundPoint(race.origin()), -force, bodyForces);
+      housing.applyBodyTorque(-load.friction_torque_N_m * axis, bodyForces);
     }
   }
 
