@@ -20,13 +20,20 @@ function(rotordrop_layer target folder)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
+# The lists of the element kinds declared beside their elements
+# (rotordrop/model/RegisteredElements.h), one per layer.
+include(${PROJECT_SOURCE_DIR}/cmake/RegisteredElements.cmake)
+set(registered_lists_dir ${CMAKE_CURRENT_BINARY_DIR}/registered_elements)
+rotordrop_registered_element_lists(${CMAKE_CURRENT_SOURCE_DIR} ${registered_lists_dir})
+
 file(GLOB trajectory_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/*.cpp)
-rotordrop_layer(rotordrop_model model ${trajectory_sources})
+rotordrop_layer(rotordrop_model model ${trajectory_sources}
+                ${registered_lists_dir}/RegisteredElementSchemas.cpp)
 target_link_libraries(rotordrop_model PRIVATE tinyxml2::tinyxml2)
 # The version results files record (trajectory.csv, summary.json).
 target_compile_definitions(rotordrop_model PRIVATE ROTORDROP_PROJECT_VERSION="${PROJECT_VERSION}")
 
-rotordrop_layer(rotordrop simbody)
+rotordrop_layer(rotordrop simbody ${registered_lists_dir}/RegisteredSimbodyElements.cpp)
 target_include_directories(rotordrop PUBLIC
   $<BUILD_INTERFACE:${Simbody_INCLUDE_DIR}>)
 # Eigen: the linearisation (SimbodyLinearization.h) returns its matrices.
@@ -44,7 +51,9 @@ target_include_directories(rotordrop PUBLIC $<BUILD_INTERFACE:${ROTORDROP_GENERA
 install(FILES ${ROTORDROP_GENERATED_INCLUDE_DIR}/rotordrop/simbody/SimbodyBuildFlavour.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotordrop/simbody)
 
-rotordrop_layer(rotordrop_direct direct)
+rotordrop_layer(rotordrop_direct direct ${registered_lists_dir}/RegisteredDirectElements.cpp)
+# The generated list declares the makers with the factory's set-up (a private header).
+target_include_directories(rotordrop_direct PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/direct)
 target_link_libraries(rotordrop_direct PUBLIC rotordrop_model Eigen3::Eigen)
 # Balancing before eigenvalues (BalancedEigenvalues.h) is LAPACK's dgebal;
 # LAPACK comes with Simbody's package (libsimbody-dev depends on liblapack-dev).

@@ -46,3 +46,6 @@ target_sources(test_simbody PRIVATE common/AllocationCounter.cpp)
 add_subdirectory(install)
 # The ParaView time series tests read the .vtp/.pvd files back with tinyxml2.
 target_link_libraries(test_analysis PRIVATE tinyxml2::tinyxml2)
+# The element kinds declared beside their elements (rotordrop/model/RegisteredElements.h):
+# one file per kind, its laws in both engines, their agreement and its model file.
+rotordrop_test_suite(test_elements elements rotordrop rotordrop_direct rotordrop_analysis)

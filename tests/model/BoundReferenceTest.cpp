@@ -71,7 +71,9 @@ TEST(BoundReference, EveryReferenceIsBoundOrListedHere) {
           << "<" << element.name << "> " << attribute.name
           << " is a reference without a binding; bind it or list it here";
       EXPECT_FALSE(attribute.binding.reference.tags.empty()) << element.name << "." << attribute.name;
-      ++bound;
+      // The count below is of the built-in kinds; a registered kind's
+      // references are held to the same rules above.
+      if (!element.storage.registered) ++bound;
     }
   // magnetic, fluid film, controlled AMB: station and housing; race support:
   // race and housing; ring contact: station, race and housing; mount:

@@ -32,7 +32,9 @@ TEST(DescriptionDefaults, EveryBoundDefaultIsTheStructsDefault) {
                   parseQuantity(in_struct, attribute.kind).value_si);
       else
         EXPECT_EQ(attribute.default_value, in_struct);
-      ++checked;
+      // The count below is of the built-in kinds; a registered kind's
+      // defaults are held to their structs above all the same.
+      if (!element.storage.registered) ++checked;
     }
   // gravity 2, station 2, race 1, shaft 2, rotor 6, section 1, disk 2,
   // magnetic 1, race support 3, mount 1, ring contact 8, material 1,

@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <typeindex>
 
-#include "model/AggregateFieldCount.h"
+#include "rotordrop/model/AggregateFieldCount.h"
 #include "model/DescriptionLists.h"
 #include "rotordrop/model/ModelComparison.h"
 #include "rotordrop/model/ModelDescription.h"
@@ -25,7 +25,8 @@ TEST(ElementStorage, AStoredKindIsItsDeclarationAndNothingElse) {
   std::set<std::string> stored;
   for (const auto& element : modelSchema()) {
     if (!element.storage.declared()) continue;
-    stored.insert(element.name);
+    // The registered kinds (their own headers) are listed by RegisteredElementsTest.
+    if (!element.storage.registered) stored.insert(element.name);
     for (const auto& attribute : element.attributes) {
       // The attachment's other form fills the station attribute's member.
       const bool attachment_form =
@@ -79,12 +80,17 @@ TEST(ElementStorage, AppendsToTheListOfItsKind) {
 // model must be in exactly one of the two, or a kind is missed or visited
 // twice.
 TEST(ElementStorage, EveryListOfAModelIsStoredOrListedExactlyOnce) {
-  std::map<std::type_index, int> visits;
+  std::map<std::type_index, int> visits, registered;
   std::set<std::string> list_names;
   for (const auto& element : modelSchema()) {
     if (!element.storage.declared()) continue;
-    ++visits[element.storage.description];
+    // The kinds declared beside their elements share registered_elements.
+    ++(element.storage.registered ? registered : visits)[element.storage.description];
     EXPECT_TRUE(list_names.insert(element.storage.list).second) << element.storage.list;
+  }
+  for (const auto& [type, count] : registered) {
+    EXPECT_EQ(count, 1) << type.name();
+    EXPECT_EQ(visits.count(type), 0u) << type.name();
   }
   ModelDescription model;
   forEachDescriptionList(
@@ -96,8 +102,9 @@ TEST(ElementStorage, EveryListOfAModelIsStoredOrListedExactlyOnce) {
   for (const auto& [type, count] : visits) EXPECT_EQ(count, 1) << type.name();
   // The rest of ModelDescription, counted as aggregate initialisation counts
   // it: title, source_file, gravity_m_s2 (a double[3], three initializers by
-  // brace elision), rotor_meshes (derived from the rotors) and simulation.
-  constexpr std::size_t kOtherInitializers = 1 + 1 + 3 + 1 + 1;
+  // brace elision), rotor_meshes (derived from the rotors), simulation and
+  // registered_elements (the registered kinds', walked through their storage).
+  constexpr std::size_t kOtherInitializers = 1 + 1 + 3 + 1 + 1 + 1;
   EXPECT_EQ(visits.size() + kOtherInitializers, detail::aggregateFieldCount<ModelDescription>())
       << "a list of ModelDescription is neither stored by a schema entry nor in DescriptionLists.h";
 }
@@ -107,7 +114,8 @@ TEST(ElementStorage, EveryListOfAModelIsStoredOrListedExactlyOnce) {
 TEST(ElementStorage, StoredListsAreNamedAsTheirMembers) {
   std::map<std::string, std::string> lists;
   for (const auto& element : modelSchema())
-    if (element.storage.declared()) lists[element.name] = element.storage.list;
+    if (element.storage.declared() && !element.storage.registered)
+      lists[element.name] = element.storage.list;
   EXPECT_EQ(lists, (std::map<std::string, std::string>{{"station", "stations"},
                                                        {"race", "races"},
                                                        {"housing", "housings"},

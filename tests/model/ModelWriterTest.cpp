@@ -302,6 +302,9 @@ TEST(ModelWriter, WritesEveryAttributeOfTheSchema) {
   };
   for (const auto& element : modelSchema()) {
     if (element.name == "include" || element.name == "set") continue;
+    // A kind declared beside its element round-trips in its own test
+    // (tests/elements/<Kind>Test.cpp, RegisteredElementsTest).
+    if (element.storage.registered) continue;
     for (const auto& attribute : element.attributes) {
       if (attribute.xml_markup || alternatives.count({element.name, attribute.name})) continue;
       EXPECT_TRUE(written.count({element.name, attribute.name}))

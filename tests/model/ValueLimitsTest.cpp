@@ -318,6 +318,9 @@ TEST(Ranges, TheFullModelsAreValidAndWriteEveryAttributeOfTheSchema) {
     EXPECT_NO_THROW(readModelString(everyAttributeModel(*model, 0, "", ""), "full.xml"));
   for (const auto& schema : modelSchema()) {
     if (schema.name == "rotordrop" || schema.name == "include" || schema.name == "set") continue;
+    // A kind declared beside its element is held to this by its own test
+    // (tests/elements/<Kind>Test.cpp, RegisteredElementsTest).
+    if (schema.storage.registered) continue;
     for (const auto& attribute : schema.attributes) {
       bool written = false;
       for (const FullModel* model : kEveryAttribute)

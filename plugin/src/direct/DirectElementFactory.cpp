@@ -97,8 +97,13 @@ DirectElements makeDirectElements(const ModelDescription& model) {
     for (const DirectElement* bearing : std::vector<const DirectElement*>(ball_bearings))
       keep(makeBallBearingDissipation(*bearing), &dissipation);
   }
+  // The kinds declared beside their elements, last in both orders.
+  std::vector<std::unique_ptr<DirectElement>> registered_elements;
+  makeRegisteredDirectElements(setup, model, registered_elements);
+  std::vector<const DirectElement*> registered;
+  for (auto& element : registered_elements) keep(std::move(element), &registered);
   for (const auto* list : {&magnets, &films, &supports, &mounts, &controlled, &drives,
-                           &ball_bearings, &stops, &dissipation})
+                           &ball_bearings, &stops, &dissipation, &registered})
     out.in_channel_order.insert(out.in_channel_order.end(), list->begin(), list->end());
   return out;
 }

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "rotordrop/model/ModelDescription.h"
+#include "rotordrop/model/ElementDeclaration.h"
 #include "rotordrop/model/ModelSchema.h"
 
 namespace rotordrop {
@@ -39,32 +40,6 @@ template <class F>
 void forEachStoredKind(F&& f) {
   for (const ElementSchema& element : modelSchema())
     if (element.storage.declared()) f(element.storage);
-}
-
-namespace detail {
-template <class T, class = void>
-struct HasName : std::false_type {};
-template <class T>
-struct HasName<T, std::void_t<decltype(std::declval<const T&>().name)>> : std::true_type {};
-template <class T, class = void>
-struct HasSourceLine : std::false_type {};
-template <class T>
-struct HasSourceLine<T, std::void_t<decltype(std::declval<const T&>().source_line)>>
-    : std::true_type {};
-}  // namespace detail
-
-/// Whether a description remembers the line of the model file it was read
-/// from (source_line): the reader sets it for every element, and the
-/// comparison leaves it out, since where a value came from is not part of
-/// the model.
-template <class Description>
-constexpr bool kHasSourceLine = detail::HasSourceLine<Description>::value;
-
-/// The element's name for messages, empty for unnamed ones (failures).
-template <class Description>
-std::string descriptionName(const Description& description) {
-  if constexpr (detail::HasName<Description>::value) return description.name;
-  else return "";
 }
 
 /// Calls f(description, name) for every description of one model that is

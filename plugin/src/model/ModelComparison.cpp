@@ -8,7 +8,7 @@
 #include <typeindex>
 #include <vector>
 
-#include "AggregateFieldCount.h"
+#include "rotordrop/model/AggregateFieldCount.h"
 #include "DescriptionLists.h"
 #include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/model/Quantity.h"

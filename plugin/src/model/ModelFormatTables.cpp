@@ -198,6 +198,17 @@ std::vector<std::string> newSection(const ElementSchema& element) {
   std::vector<std::string> lines = {"### `<" + element.name + ">`", "", sentence, ""};
   for (const auto& row : splitTable(attributeTableMarkdown(element))) lines.push_back(row);
   lines.push_back("");
+  // A kind declared beside its element says its channels here, as
+  // docs/results-format.md does for the built-in ones.
+  if (!element.channels.empty()) {
+    std::string channels = "Its channels in trajectory.csv, `<name>.<quantity>`, after the "
+                           "built-in kinds' (docs/results-format.md):";
+    for (std::size_t c = 0; c < element.channels.size(); ++c)
+      channels += std::string(c == 0 ? " " : "; ") + "`" + element.channels[c].quantity + "` [" +
+                  element.channels[c].unit + "], " + element.channels[c].doc;
+    lines.push_back(channels + ".");
+    lines.push_back("");
+  }
   return lines;
 }
 

@@ -13,6 +13,7 @@
 #include "rotordrop/simbody/RaceSupport.h"
 #include "rotordrop/simbody/ShaftCoupling.h"
 #include "rotordrop/model/DeclaredRanges.h"
+#include "rotordrop/model/ModelSchema.h"
 #include "rotordrop/trajectory/ModelOutputChannels.h"
 
 namespace rotordrop {
@@ -247,6 +248,35 @@ void SimbodyRotorModel::addElements() {
     drives_.push_back(DriveTorque(forces_, stationBody(drive.station), drive));
     elements_.emplace(drive.name, drives_.back());
   }
+  addRegisteredElements();
+}
+
+void SimbodyRotorModel::addRegisteredElements() {
+  const SimbodyElementContext context(
+      forces_, [this](const std::string& station) -> const MobilizedBody& { return stationBody(station); },
+      [this](const std::string& station) {
+        const int index = model_.stationIndex(station);
+        if (index < 0) throw std::invalid_argument("unknown station '" + station + "'");
+        return stationPosition(index);
+      },
+      [this](const std::string& housing, double position_m) { return statorOf(housing, position_m); });
+  buildRegisteredSimbodyElements(context, model_, registered_);
+  // Each element's share of the channels, from its kind's declaration, in
+  // the order modelOutputChannels lists them.
+  std::size_t next = 0;
+  for (const ElementSchema& kind : modelSchema()) {
+    if (!kind.storage.registered) continue;
+    for (std::size_t i = 0; i < kind.storage.count(model_); ++i, ++next) {
+      const std::string name = kind.storage.name(kind.storage.item(model_, i));
+      if (next >= registered_.size() || registered_[next].name != name)
+        throw std::logic_error("SimbodyRotorModel: the registered elements were not built in the "
+                               "order of their kinds ('" + name + "')");
+      registered_channel_counts_.push_back(kind.channels.size());
+    }
+  }
+  if (next != registered_.size())
+    throw std::logic_error("SimbodyRotorModel: more registered elements built than declared");
+  for (const NamedSimbodyElement& element : registered_) elements_.emplace(element.name, element.element.force);
 }
 
 void SimbodyRotorModel::addEvents() {
@@ -491,6 +521,14 @@ void SimbodyRotorModel::sampleChannels(const State& state, std::vector<double>& 
       const BallBearing::Load load = bearing.calcLoad(state);
       values[v++] = -load.friction_torque_N_m * load.spin_rad_s;
     }
+  }
+  for (std::size_t e = 0; e < registered_.size(); ++e) {
+    const std::size_t count = registered_channel_counts_[e];
+    if (count > 0) {
+      if (v + count > values.size()) break;  // reported below
+      registered_[e].element.write_channels(state, values.data() + v);
+    }
+    v += count;
   }
   if (model_.simulation.beam_moments)
     for (const auto& beam : beams_) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iterator>
 
+#include "rotordrop/model/ModelSchema.h"
+
 namespace rotordrop {
 namespace {
 
@@ -41,6 +43,20 @@ std::size_t beamElementCount(const ModelDescription& model) {
   return count;
 }
 
+// The registered kinds' channels (ElementSchema::channels), kind by kind in
+// schema order, each kind's elements in model order.
+template <class F>
+void forEachRegisteredChannel(const ModelDescription& model, F&& f) {
+  for (const ElementSchema& element : modelSchema()) {
+    if (!element.storage.registered || element.channels.empty()) continue;
+    const std::size_t count = element.storage.count(model);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string name = element.storage.name(element.storage.item(model, i));
+      for (const ChannelDeclaration& channel : element.channels) f(name, channel);
+    }
+  }
+}
+
 std::size_t stopCount(const ModelDescription& model) {
   std::size_t count = 0;
   for (const auto& support : model.race_supports) count += support.hasStop();
@@ -76,6 +92,9 @@ std::vector<OutputChannel> modelOutputChannels(const ModelDescription& model) {
     addGroup(model.ring_contacts, kContactDissipation, channels);
     addGroup(model.ball_bearings, kBallBearingDissipation, channels);
   }
+  forEachRegisteredChannel(model, [&](const std::string& name, const ChannelDeclaration& channel) {
+    channels.push_back({name, channel.quantity, channel.unit});
+  });
   if (model.simulation.beam_moments)
     for (std::size_t r = 0; r < model.rotor_meshes.size(); ++r) {
       const RotorMesh& mesh = model.rotor_meshes[r];
@@ -95,17 +114,23 @@ std::string beamElementOwner(const std::string& rotor, std::size_t element, std:
 }
 
 std::size_t modelEnergyChannelCount(const ModelDescription& model) {
+  std::size_t registered = 0;
+  forEachRegisteredChannel(model, [&](const std::string&, const ChannelDeclaration& channel) {
+    registered += channel.unit == "W";
+  });
   // One per power channel (unit W): each drive's power, and with the
   // dissipation channels each support's drag_power, contact's and ball
   // bearing's friction_power.
-  return model.drives.size() + (model.simulation.dissipation_channels
+  return registered + model.drives.size() + (model.simulation.dissipation_channels
                                     ? model.race_supports.size() + model.ring_contacts.size() +
                                           model.ball_bearings.size()
                                     : 0);
 }
 
 std::size_t modelOutputChannelCount(const ModelDescription& model) {
-  return std::size(kLateralForce) *
+  std::size_t registered = 0;
+  forEachRegisteredChannel(model, [&](const std::string&, const ChannelDeclaration&) { ++registered; });
+  return registered + std::size(kLateralForce) *
              (model.magnetic_bearings.size() + model.fluid_film_bearings.size() +
               model.mounts.size()) +
          std::size(kRaceSupport) * model.race_supports.size() +

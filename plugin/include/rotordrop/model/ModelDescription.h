@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rotordrop/model/RegisteredElements.h"
 #include "rotordrop/model/RotorDescription.h"
 #include "rotordrop/model/RotorMesh.h"
 
@@ -464,6 +465,8 @@ struct ModelDescription {
   SimulationSettings simulation;
   std::vector<DriveDescription> drives;
   std::vector<BallBearingDescription> ball_bearings;
+  /// The kinds declared beside their element (RegisteredElements.h).
+  RegisteredElementLists registered_elements;
 
   bool hasFlexibleRotor() const { return !rotors.empty(); }
   /// Index of the station or race with this name, or -1.

@@ -192,8 +192,19 @@ struct ElementStorage {
   /// std::invalid_argument for an item the format cannot express. Empty:
   /// every item.
   std::function<bool(const void* description)> written_alone;
+  /// Kept in ModelDescription::registered_elements: a kind declared beside
+  /// its element (RegisteredElements.h) rather than in ModelSchema.cpp.
+  bool registered = false;
 
   bool declared() const { return static_cast<bool>(append); }
+};
+
+/// One output channel of an element kind: its quantity and unit
+/// (OutputChannel.h), and what it is, for docs/model-format.md.
+struct ChannelDeclaration {
+  std::string quantity;
+  std::string unit;
+  std::string doc;
 };
 
 struct ElementSchema {
@@ -231,6 +242,11 @@ struct ElementSchema {
   /// Where its descriptions are kept, when reading and writing it is
   /// generic.
   ElementStorage storage;
+  /// The output channels each element of a kind declared beside its element
+  /// reports (RegisteredElements.h), in the order its engines write them;
+  /// empty for the built-in kinds, whose channels ModelOutputChannels.cpp
+  /// lists.
+  std::vector<ChannelDeclaration> channels;
 
   bool attachable() const { return !attachment_attribute.empty(); }
   const AttributeSchema* attribute(const std::string& attribute_name) const;

@@ -21,6 +21,7 @@
 #include "rotordrop/simbody/HousingStop.h"
 #include "rotordrop/simbody/RingContact.h"
 #include "rotordrop/simbody/RotorNodeBody.h"
+#include "rotordrop/simbody/SimbodyElementContext.h"
 #include "rotordrop/simbody/SimbodyLinearization.h"
 #include "rotordrop/simbody/TimoshenkoBeam.h"
 #include "rotordrop/trajectory/Trajectory.h"
@@ -125,6 +126,8 @@ class SimbodyRotorModel {
   std::pair<const SimTK::MobilizedBody*, SimTK::Vec3> statorOf(const std::string& housing,
                                                              double position_m) const;
   void addElements();
+  /// The kinds declared beside their elements (RegisteredElements.h).
+  void addRegisteredElements();
   void addEvents();
   /// The triggered failures' handlers (FailureTrigger.h).
   void addFailureTriggers();
@@ -153,6 +156,10 @@ class SimbodyRotorModel {
   std::vector<OutputChannel> channels_;
   std::vector<DriveTorque> drives_;
   std::vector<BallBearing> ball_bearings_;
+  /// The registered kinds' elements (kind order, then model order) and how
+  /// many channels each writes.
+  std::vector<NamedSimbodyElement> registered_;
+  std::vector<std::size_t> registered_channel_counts_;
   /// The race supports' housing stops, not failing elements.
   std::vector<HousingStop> housing_stops_;
   /// Each triggered failure's clock, with its index in model_.failures.
