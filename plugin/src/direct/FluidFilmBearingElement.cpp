@@ -3,39 +3,30 @@
 
 #include <algorithm>
 
-#include "DirectElementFactory.h"
+#include "StationStatorElement.h"
 
 namespace rotordrop::direct {
 namespace {
 
-class FluidFilmBearingElement final : public PlanarForceElement {
+class FluidFilmBearingElement final : public StationStatorElement {
  public:
   FluidFilmBearingElement(const ElementSetUp& setup, const FluidFilmBearingDescription& f)
-      : PlanarForceElement(f.name),
-        body_(setup.station(f.station, f.name)),
+      : StationStatorElement(setup, f.name, f.station, f.housing),
         k_{f.kxx_N_m, f.kxy_N_m, f.kyx_N_m, f.kyy_N_m},
         c_{f.cxx_N_s_m, f.cxy_N_s_m, f.cyx_N_s_m, f.cyy_N_s_m},
-        stator_(setup.housingPoint(f.housing, setup.model().stations[body_].position_m)),
         rate_1_s_(oscillatorRate_1_s(std::max(f.kxx_N_m, f.kyy_N_m),
-                                     std::max(f.cxx_N_s_m, f.cyy_N_s_m), setup.bodyMass_kg(body_))) {}
+                                     std::max(f.cxx_N_s_m, f.cyy_N_s_m), setup.bodyMass_kg(body()))) {}
 
   const char* modelElement() const override { return "fluid_film_bearing"; }
-  void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
-    double fx, fy;
-    force(state, fx, fy);
-    forces.addBodyForce(body_, fx, fy, 0.0);
-    if (stator_.housing >= 0) forces.addHousingForce(stator_, -fx, -fy);
-  }
   /// 1/2 r^T K r, like docs/theory.md (conserved only for symmetric K).
   double potentialEnergy(const ElementStateView& state) const override {
-    const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
+    const Eigen::Vector4d r = relativeMotion(state);
     const double x = r[0], yy = r[1];
     return 0.5 * (x * (k_[0] * x + k_[1] * yy) + yy * (k_[2] * x + k_[3] * yy));
   }
-  void actedOnBodies(std::vector<int>& bodies) const override { bodies.push_back(body_); }
   double fastestRate_1_s() const override { return rate_1_s_; }
   bool linearBearing(int& body, LinearBearingCoefficients& coefficients) const override {
-    body = body_;
+    body = this->body();
     coefficients = {k_[0], k_[1], k_[2], k_[3], c_[0], c_[1], c_[2], c_[3]};
     return true;
   }
@@ -43,15 +34,13 @@ class FluidFilmBearingElement final : public PlanarForceElement {
  private:
   /// The force on the rotor station.
   void force(const ElementStateView& state, double& fx, double& fy) const override {
-    const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
+    const Eigen::Vector4d r = relativeMotion(state);
     const double x = r[0], yy = r[1], vx = r[2], vy = r[3];
     fx = -(k_[0] * x + k_[1] * yy) - (c_[0] * vx + c_[1] * vy);
     fy = -(k_[2] * x + k_[3] * yy) - (c_[2] * vx + c_[3] * vy);
   }
 
-  int body_;
   double k_[4], c_[4];  // xx, xy, yx, yy
-  HousingPoint stator_;
   double rate_1_s_;
 };
 

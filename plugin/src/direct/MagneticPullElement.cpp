@@ -6,51 +6,42 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "DirectElementFactory.h"
+#include "StationStatorElement.h"
 #include "rotordrop/model/elements/MagneticPull.h"
 
 namespace rotordrop::direct {
 namespace {
 
-class MagneticPullElement final : public PlanarForceElement {
+class MagneticPullElement final : public StationStatorElement {
  public:
   MagneticPullElement(const ElementSetUp& setup, const MagneticPullDescription& d)
-      : PlanarForceElement(d.name),
-        body_(setup.station(d.station, d.name)),
+      : StationStatorElement(setup, d.name, d.station, d.housing),
         k_N_m_(d.stiffness_N_m),
         gap_m_(d.air_gap_m),
-        stator_(setup.housingPoint(d.housing, setup.model().stations[body_].position_m)),
         // The divergence rate sqrt(k/m) of the pull alone at the centre.
-        rate_1_s_(std::sqrt(d.stiffness_N_m / setup.bodyMass_kg(body_))) {}
+        rate_1_s_(std::sqrt(d.stiffness_N_m / setup.bodyMass_kg(body()))) {}
 
   const char* modelElement() const override { return "magnetic_pull"; }
-  void addForces(const ElementStateView& state, const ElementForceView& forces) const override {
-    double fx, fy;
-    force(state, fx, fy);
-    forces.addBodyForce(body_, fx, fy, 0.0);
-    if (stator_.housing >= 0) forces.addHousingForce(stator_, -fx, -fy);
-  }
   double potentialEnergy(const ElementStateView& state) const override {
-    const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
+    const Eigen::Vector4d r = relativeMotion(state);
     const double e_squared = r[0] * r[0] + r[1] * r[1];
     if (gap_m_ == 0) return -0.5 * k_N_m_ * e_squared;
     // U(e) = -int_0^e k s / (1 - s^2/g^2)^(3/2) ds.
     const double remaining = gapRemaining(e_squared);
     return k_N_m_ * gap_m_ * gap_m_ * (1.0 - 1.0 / std::sqrt(remaining));
   }
-  void actedOnBodies(std::vector<int>& bodies) const override { bodies.push_back(body_); }
   double fastestRate_1_s() const override { return rate_1_s_; }
   /// Linear about the centred rotor: a negative stiffness -k (the gap's
   /// factor is 1 + O(e^2)).
   bool linearBearing(int& body, LinearBearingCoefficients& coefficients) const override {
-    body = body_;
+    body = this->body();
     coefficients = LinearBearingCoefficients::isotropic(-k_N_m_, 0.0);
     return true;
   }
 
  private:
   void force(const ElementStateView& state, double& fx, double& fy) const override {
-    const Eigen::Vector4d r = state.relativeToStator(body_, stator_);
+    const Eigen::Vector4d r = relativeMotion(state);
     double gain = k_N_m_;
     if (gap_m_ != 0) {
       const double remaining = gapRemaining(r[0] * r[0] + r[1] * r[1]);
@@ -68,9 +59,7 @@ class MagneticPullElement final : public PlanarForceElement {
     return remaining;
   }
 
-  int body_;
   double k_N_m_, gap_m_;
-  HousingPoint stator_;
   double rate_1_s_;
 };
 
