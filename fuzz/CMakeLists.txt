@@ -10,6 +10,12 @@ endif()
 
 file(GLOB model_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugin/src/model/*.cpp
      ${PROJECT_SOURCE_DIR}/plugin/src/trajectory/*.cpp)
+# The model layer's list of the kinds declared beside their elements
+# (rotordrop/model/RegisteredElements.h), generated as for rotordrop_model.
+include(${PROJECT_SOURCE_DIR}/cmake/RegisteredElements.cmake)
+rotordrop_registered_element_lists(${PROJECT_SOURCE_DIR}/plugin
+                                   ${CMAKE_CURRENT_BINARY_DIR}/registered_elements)
+list(APPEND model_sources ${CMAKE_CURRENT_BINARY_DIR}/registered_elements/RegisteredElementSchemas.cpp)
 add_executable(model_reader_fuzzer model_reader_fuzzer.cpp ${model_sources})
 target_include_directories(model_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/plugin/include)
 target_compile_definitions(model_reader_fuzzer PRIVATE ROTORDROP_PROJECT_VERSION="${PROJECT_VERSION}")
