@@ -1,17 +1,20 @@
 // "rotordrop plot RESULTS_DIR": draws the paper's figure layout and the
 // touchdown figure with gnuplot from a results folder written by
 // "rotordrop run MODEL --out DIR".
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <vector>
 
 #include "Command.h"
+#include "ResultsFolder.h"
 #include "rotordrop/analysis/BendingMomentFigure.h"
 #include "rotordrop/analysis/GnuplotFigures.h"
 #include "rotordrop/analysis/TouchdownFigure.h"
 #include "rotordrop/model/ModelReader.h"
 
 namespace rotordrop::app {
+namespace fs = std::filesystem;
 namespace {
 
 std::string description() {
@@ -44,8 +47,9 @@ std::string description() {
       "  the beams' bending moment |M| [N m] against the axial position [mm]:\n"
       "  the largest over the run at each element end and the levitated state\n"
       "  before the first failure, the bearings and ring contacts marked. The\n"
-      "  positions come from the model file summary.json names (source_file),\n"
-      "  read again without the run's --set overrides.\n"
+      "  positions come from the folder's resolved_model.xml (the model as run,\n"
+      "  --set overrides applied); a folder without it (an older run) takes\n"
+      "  them from the model file summary.json names, without its overrides.\n"
       "\n"
       "Orbits are drawn with gravity pointing down the page; units um, s, kN,\n"
       "rpm, Hz, m/s. The titles name the case, its key parameters and the engine.\n"
@@ -94,7 +98,12 @@ std::function<int()> setupPlot(CLI::App& app) {
       // The model is read only for a folder with moment channels, which
       // need its mesh for the positions.
       const BendingMomentFigureFiles moments = drawBendingMomentFigure(*results_dir, [&] {
-        const std::string model_file = summaryModelFile(summaryPath(*results_dir));
+        // The model as run (--set overrides applied); a folder of an older
+        // run has only the model file summary.json names.
+        const fs::path resolved = fs::path(*results_dir) / kResolvedModelFile;
+        const std::string model_file = fs::exists(resolved)
+                                           ? resolved.string()
+                                           : summaryModelFile(summaryPath(*results_dir));
         try {
           if (model_file.empty()) throw std::runtime_error("summary.json names no model file");
           return rotorMomentLayout(readModelFile(model_file));

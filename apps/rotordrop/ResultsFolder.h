@@ -24,9 +24,14 @@ std::string newRunId();
 std::filesystem::path defaultResultsFolder(const std::string& model_path,
                                            const std::vector<ParameterOverride>& overrides);
 
-/// The files a run writes: summary.json, trajectory.csv,
-/// trajectory.partial.csv, FAILED.txt.
+/// The files a run writes that mark a folder as a results folder:
+/// summary.json, trajectory.csv, trajectory.partial.csv, FAILED.txt.
 const std::vector<std::string>& runResultFiles();
+
+/// The model as the run used it, written beside them. Not one of
+/// runResultFiles(): a folder holding only a model file is someone's, not a
+/// run's, and is never replaced.
+constexpr const char* kResolvedModelFile = "resolved_model.xml";
 
 /// Throws std::runtime_error if target exists and is not something a
 /// command may replace: a non-folder, or a non-empty folder without any of

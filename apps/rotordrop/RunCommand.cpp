@@ -16,6 +16,7 @@
 #include "rotordrop/analysis/RunSummary.h"
 #include "rotordrop/direct/DirectEngine.h"
 #include "rotordrop/model/ModelReader.h"
+#include "rotordrop/model/ModelWriter.h"
 #include "rotordrop/simbody/SimbodyEngine.h"
 #include "rotordrop/simbody/SimbodyLiveView.h"
 
@@ -34,6 +35,9 @@ time and writes the results into a folder:
                   (on the shaft, along the spin direction), slip_velocity [m/s]
   summary.json    first contact, impacts, peak forces and penetration, whirl
                   per window, spins at the end, wall time and steps taken
+  resolved_model.xml  the model as run: every default and the --set
+                  overrides applied ('rotordrop resolve' form); run it again
+                  to repeat the run
   figures         with --plot: drop_figure.png and touchdown_figure.png (and
                   .svg, .pdf) with their gnuplot scripts (.gp) and data
                   (.dat), as 'rotordrop plot' draws them (see its --help);
@@ -251,6 +255,22 @@ int reportValidityWarnings(const std::vector<ValidityWarning>& warnings, bool st
   return strict && !warnings.empty() ? kExitFailure : kExitSuccess;
 }
 
+/// The model the run used, as `rotordrop resolve` writes it (every default
+/// and the run's --set overrides applied), so that the folder says what it
+/// is the result of and `rotordrop plot` reads the positions the run had.
+/// A model the format cannot express (built in code) is left out, said on err.
+void writeResolvedModel(const std::filesystem::path& folder, const ModelDescription& model,
+                        std::ostream& err) {
+  std::string xml;
+  try {
+    xml = modelXml(model);
+  } catch (const std::exception& error) {
+    err << "rotordrop run: warning: " << kResolvedModelFile << " not written: " << error.what() << '\n';
+    return;
+  }
+  writeFile(folder / kResolvedModelFile, [&](std::ostream& o) { o << xml; });
+}
+
 int executeRun(const ModelDescription& model, const RunSettings& settings, const RunSteps& steps,
                std::ostream& out, std::ostream& err) {
   // Before the simulation, which may take minutes, rather than after it.
@@ -274,6 +294,7 @@ int executeRun(const ModelDescription& model, const RunSettings& settings, const
         << "\ntrajectory.partial.csv holds the " << partial.samples.size()
         << " samples up to the failure; there is no summary.json.\n";
     });
+    writeResolvedModel(staging.path(), model, err);
     staging.install();
     err << "rotordrop run: error: " << failure.what() << '\n'
         << failureHint(failure) << "partial results: " << shown
@@ -287,6 +308,7 @@ int executeRun(const ModelDescription& model, const RunSettings& settings, const
   writeFile(staging.path() / "trajectory.csv", [&](std::ostream& o) { writeTrajectoryCsv(trajectory, o); });
   writeFile(staging.path() / "summary.json",
             [&](std::ostream& o) { writeRunSummaryJson(o, model, trajectory, metrics); });
+  writeResolvedModel(staging.path(), model, err);
   std::string figure_error;
   if (settings.plot) {
     try {
@@ -300,7 +322,7 @@ int executeRun(const ModelDescription& model, const RunSettings& settings, const
 
   if (!settings.quiet) {
     printRunSummary(out, model, trajectory, metrics);
-    out << "results: " << shown << "/{trajectory.csv,summary.json}\n";
+    out << "results: " << shown << "/{trajectory.csv,summary.json," << kResolvedModelFile << "}\n";
     if (settings.plot && figure_error.empty())
       out << "figures: " << shown << "/{drop_figure,touchdown_figure"
           << (model.simulation.beam_moments ? ",bending_moment_figure" : "") << "}.{png,svg,pdf}\n";

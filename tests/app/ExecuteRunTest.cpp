@@ -48,7 +48,7 @@ TEST_F(ExecuteRun, CompleteRunHasARunIdBeforeAnythingIsWritten) {
   settings_.out_dir = scratch("execute_complete");
   ASSERT_EQ(execute(), kExitSuccess) << err_.str();
   EXPECT_TRUE(std::regex_match(seen_run_id_, std::regex("[0-9a-f]{16}"))) << seen_run_id_;
-  EXPECT_EQ(listing(settings_.out_dir), "summary.json trajectory.csv ");
+  EXPECT_EQ(listing(settings_.out_dir), "resolved_model.xml summary.json trajectory.csv ");
   EXPECT_EQ(err_.str(), "");
 }
 
@@ -62,7 +62,7 @@ TEST_F(ExecuteRun, FailedSimulationLeavesThePartialTrajectoryAndTheMessageInstea
                            partial);
   };
   EXPECT_EQ(execute(), kExitFailure);
-  EXPECT_EQ(listing(settings_.out_dir), "FAILED.txt trajectory.partial.csv ")
+  EXPECT_EQ(listing(settings_.out_dir), "FAILED.txt resolved_model.xml trajectory.partial.csv ")
       << "no summary.json and no figure of the earlier run beside a failed one";
   std::ifstream csv(settings_.out_dir / "trajectory.partial.csv");
   std::vector<std::string> races;
@@ -101,7 +101,7 @@ TEST_F(ExecuteRun, WarningsArePrintedAndFailTheRunOnlyWithStrict) {
   EXPECT_NE(err_.str().find("error (--strict): penetration_beyond_limit (contact1, t = 0.1034 s)"),
             std::string::npos)
       << err_.str();
-  EXPECT_EQ(listing(settings_.out_dir), "summary.json trajectory.csv ") << "results written all the same";
+  EXPECT_EQ(listing(settings_.out_dir), "resolved_model.xml summary.json trajectory.csv ") << "results written all the same";
 }
 
 TEST(ReportValidityWarnings, NoWarningsPassEvenWithStrict) {
@@ -121,7 +121,7 @@ TEST_F(ExecuteRun, FiguresAreDrawnIntoTheUnitBeforeItIsInstalled) {
   };
   EXPECT_EQ(execute(), kExitSuccess) << err_.str();
   EXPECT_FALSE(target_existed_while_drawing);
-  EXPECT_EQ(listing(settings_.out_dir), "drop_figure.png summary.json trajectory.csv ");
+  EXPECT_EQ(listing(settings_.out_dir), "drop_figure.png resolved_model.xml summary.json trajectory.csv ");
 }
 
 TEST_F(ExecuteRun, FailedFiguresStillInstallTheNumericResultsAndExitFour) {
@@ -131,7 +131,7 @@ TEST_F(ExecuteRun, FailedFiguresStillInstallTheNumericResultsAndExitFour) {
     throw FigureError("gnuplot is not on PATH; script and data are in " + dir);
   };
   EXPECT_EQ(execute(), kExitFiguresFailed);
-  EXPECT_EQ(listing(settings_.out_dir), "summary.json trajectory.csv ");
+  EXPECT_EQ(listing(settings_.out_dir), "resolved_model.xml summary.json trajectory.csv ");
   EXPECT_NE(err_.str().find("gnuplot is not on PATH; script and data are in " + fs::absolute(settings_.out_dir).string()),
             std::string::npos)
       << "the message names the installed folder, not the private one: " << err_.str();

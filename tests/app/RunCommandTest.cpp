@@ -9,6 +9,7 @@
 
 #include "AppTestSupport.h"
 #include "rotordrop/Version.h"
+#include "rotordrop/model/ModelComparison.h"
 #include "rotordrop/model/ModelReader.h"
 
 namespace {
@@ -175,7 +176,7 @@ TEST(RunCommand, ShortRunWritesTrajectoryWithUnitsAndSummary) {
     expectOneRun(out);
     EXPECT_NE(readText(out / "summary.json").find(std::string("\"engine\": \"") + engine + "\""),
               std::string::npos);
-    EXPECT_EQ(listing(out), "summary.json trajectory.csv ");
+    EXPECT_EQ(listing(out), "resolved_model.xml summary.json trajectory.csv ");
   }
 }
 
@@ -189,13 +190,45 @@ TEST(RunCommand, OptionValuesMayFollowAnEqualsSign) {
   EXPECT_NE(readText(out / "summary.json").find("\"engine\": \"direct\""), std::string::npos);
 }
 
+// The folder's resolved_model.xml is the model as run: read back, it is the
+// case's file with the run's overrides, and running it again repeats the run.
+TEST(RunCommand, TheResolvedModelIsTheModelAsRunWithItsOverrides) {
+  const fs::path out = scratch("resolved_model");
+  const Outcome run = runApp("run " + kCaseC + " --engine direct" + kShortRun +
+                             " --set aux1.stiffness=2e7 --quiet --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const rotordrop::ModelDescription resolved =
+      rotordrop::readModelFile((out / "resolved_model.xml").string());
+  rotordrop::ModelDescription expected = rotordrop::readModelFile(kCaseC, {{"aux1.stiffness", "2e7"}});
+  EXPECT_EQ(resolved.race_supports.at(0).stiffness_N_m, 2e7);
+  // The file's settings, as the run's command line changed them.
+  expected.simulation.end_time_s = resolved.simulation.end_time_s;
+  expected.simulation.output_interval_s = resolved.simulation.output_interval_s;
+  expected.source_file = resolved.source_file;
+  expected.title = resolved.title;
+  EXPECT_EQ(rotordrop::modelDifference(expected, resolved), "");
+  const fs::path again = scratch("resolved_model_again");
+  ASSERT_EQ(runApp("run " + (out / "resolved_model.xml").string() + " --engine direct --quiet --out " +
+                   again.string())
+                .exit_code,
+            0);
+  auto rows = [](const fs::path& folder) {
+    std::string csv = readText(folder / "trajectory.csv"), data;
+    std::istringstream lines(csv);
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty() && line[0] != '#') data += line + "\n";
+    return data;
+  };
+  EXPECT_EQ(rows(again), rows(out));
+}
+
 TEST(RunCommand, ANewRunLeavesNoFileOfAnEarlierRunBehind) {
   const fs::path out = scratch("stale_files");
   writeText(out / "summary.json", "{\"title\": \"an earlier model\"}");
   writeText(out / "drop_figure.png", "a figure of an earlier model");
   const Outcome run = runApp("run " + kCaseC + " --engine direct" + kShortRun + " --quiet --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(listing(out), "summary.json trajectory.csv ");
+  EXPECT_EQ(listing(out), "resolved_model.xml summary.json trajectory.csv ");
   EXPECT_EQ(listing(out.parent_path()).find(".tmp-"), std::string::npos);
 }
 
@@ -229,7 +262,7 @@ TEST(RunCommand, ConcurrentRunsIntoOneFolderNeverMixTheirFiles) {
     EXPECT_NE(summary.find(rows == 111 ? "\"end_time_s\": 0.11" : "\"end_time_s\": 0.12"), std::string::npos)
         << "rows " << rows << " in a folder whose summary says otherwise";
     expectOneRun(out);  // same length by chance is not enough: the same run
-    EXPECT_EQ(listing(out), "summary.json trajectory.csv ");
+    EXPECT_EQ(listing(out), "resolved_model.xml summary.json trajectory.csv ");
     EXPECT_EQ(listing(out.parent_path()).find(out.filename().string() + "."), std::string::npos)
         << listing(out.parent_path());
   }
@@ -258,7 +291,7 @@ TEST(RunCommand, DivergingRunKeepsThePartialTrajectory) {
   const Outcome run = runApp("run " + kCaseC + " --engine direct --integrator rk4 --step 1e-4 --quiet --out " +
                              out.string(), Streams::StderrOnly);
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_EQ(listing(out), "FAILED.txt trajectory.partial.csv ");
+  EXPECT_EQ(listing(out), "FAILED.txt resolved_model.xml trajectory.partial.csv ");
   EXPECT_NE(run.output.find("simulation.step"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("partial results"), std::string::npos) << run.output;
   EXPECT_NE(readText(out / "FAILED.txt").find("simulation.step"), std::string::npos) << readText(out / "FAILED.txt");
