@@ -110,7 +110,11 @@ inline AxialFrame axialFrame(const SimTK::State& state, const SimTK::MobilizedBo
                              const SimTK::Vec3& centre_in_body) {
   return axialFrame(BodyMotion(state, body), centre_in_body);
 }
-/// Position-stage version (velocities left zero), for potential energies.
+/// Position-stage version (velocities left zero), for potential energies
+/// and position-only laws.
+inline AxialFrame axialFramePosition(const BodyPose& body, const SimTK::Vec3& centre_in_body) {
+  return {body.rotation(), body.stationLocation(centre_in_body), SimTK::Vec3(0), SimTK::Vec3(0)};
+}
 inline AxialFrame axialFramePosition(const SimTK::State& state, const SimTK::MobilizedBody& body,
                                      const SimTK::Vec3& centre_in_body) {
   return {body.getBodyRotation(state), body.findStationLocationInGround(state, centre_in_body),
@@ -144,6 +148,18 @@ inline SimTK::Vec2 frameLateralPosition(const SimTK::State& state,
                                         const AxialFrame& frame) {
   return lateral(~frame.orientation *
                  (body.findStationLocationInGround(state, station_in_body) - frame.centre));
+}
+
+/// Applies a force (in Ground) at a body station and its reaction on the
+/// stator at the same point: Ground discards it, a moving stator (a
+/// housing) feels it.
+inline void applyWithReaction(const BodyPose& body, const SimTK::Vec3& station_in_body,
+                              const BodyPose& stator, const SimTK::Vec3& force_in_ground,
+                              SimTK::Vector_<SimTK::SpatialVec>& body_forces) {
+  body.applyForceToBodyPoint(station_in_body, force_in_ground, body_forces);
+  if (stator.isGround()) return;
+  const SimTK::Vec3 point = body.stationLocation(station_in_body);
+  stator.applyForceToBodyPoint(stator.stationAtGroundPoint(point), -force_in_ground, body_forces);
 }
 
 /// A lateral vector given in the frame's x-y coordinates, in Ground.

@@ -151,11 +151,7 @@ class ControlledMagneticBearingImplementation : public FailableForceImplementati
         zdot[z_index_ + states_per_axis_ * a + i] = e.rate[a][i];
     const auto frame = detail::axialFrame(stator, actuator_centre_);
     const Vec3 force = detail::toGround(frame, e.report.force_N);
-    actuator.applyForceToBodyPoint(Vec3(0), force, bodyForces);
-    if (!stator.isGround()) {
-      const Vec3 point = actuator.stationLocation(Vec3(0));
-      stator.applyForceToBodyPoint(stator.stationAtGroundPoint(point), -force, bodyForces);
-    }
+    detail::applyWithReaction(actuator, Vec3(0), stator, force, bodyForces);
   }
 
   const AmbFaultState& faultState(const State& state) const {

@@ -36,12 +36,7 @@ void HousingSpringDamperImplementation::calcWorkingForce(
   const auto motion = detail::frameLateralMotion(body, station_in_body_, frame);
   const Vec3 force =
       detail::toGround(frame, -(stiffness_N_m_ * motion.position) - damping_N_s_m_ * motion.velocity);
-  body.applyForceToBodyPoint(station_in_body_, force, bodyForces);
-  // The reaction on the housing; Ground discards it, a moving stator feels it.
-  if (!stator.isGround()) {
-    const Vec3 point = body.stationLocation(station_in_body_);
-    stator.applyForceToBodyPoint(stator.stationAtGroundPoint(point), -force, bodyForces);
-  }
+  detail::applyWithReaction(body, station_in_body_, stator, force, bodyForces);
 }
 
 Real HousingSpringDamperImplementation::calcWorkingPotentialEnergy(const State& state) const {

@@ -34,14 +34,10 @@ class MagneticPullImplementation : public FailableForceImplementation {
  protected:
   void calcWorkingForce(const State& state, Vector_<SpatialVec>& bodyForces) const override {
     const detail::BodyPose stator(state, stator_), rotor(state, rotor_);
-    const detail::AxialFrame frame = frameOf(stator);
+    const detail::AxialFrame frame = detail::axialFramePosition(stator, centre_in_stator_);
     const Vec3 force =
         detail::toGround(frame, pull(detail::frameLateralPosition(rotor, station_in_rotor_, frame)));
-    rotor.applyForceToBodyPoint(station_in_rotor_, force, bodyForces);
-    if (!stator.isGround()) {
-      const Vec3 point = rotor.stationLocation(station_in_rotor_);
-      stator.applyForceToBodyPoint(stator.stationAtGroundPoint(point), -force, bodyForces);
-    }
+    detail::applyWithReaction(rotor, station_in_rotor_, stator, force, bodyForces);
   }
 
   Real calcWorkingPotentialEnergy(const State& state) const override {
@@ -55,12 +51,9 @@ class MagneticPullImplementation : public FailableForceImplementation {
   }
 
  private:
-  detail::AxialFrame frameOf(const detail::BodyPose& stator) const {
-    return {stator.rotation(), stator.stationLocation(centre_in_stator_), Vec3(0), Vec3(0)};
-  }
   Vec2 offset(const State& state, const detail::BodyPose& stator) const {
     return detail::frameLateralPosition(detail::BodyPose(state, rotor_), station_in_rotor_,
-                                        frameOf(stator));
+                                        detail::axialFramePosition(stator, centre_in_stator_));
   }
   /// e^2 / g^2, refused at the stator.
   double closeToStator(double ratio_squared) const {

@@ -57,6 +57,17 @@ void forEachRegisteredChannel(const ModelDescription& model, F&& f) {
   }
 }
 
+// How many of those channels satisfy keep, without naming them.
+template <class Keep>
+std::size_t registeredChannelCount(const ModelDescription& model, Keep keep) {
+  std::size_t count = 0;
+  for (const ElementSchema& element : modelSchema())
+    if (element.storage.registered)
+      for (const ChannelDeclaration& channel : element.channels)
+        if (keep(channel)) count += element.storage.count(model);
+  return count;
+}
+
 std::size_t stopCount(const ModelDescription& model) {
   std::size_t count = 0;
   for (const auto& support : model.race_supports) count += support.hasStop();
@@ -114,10 +125,8 @@ std::string beamElementOwner(const std::string& rotor, std::size_t element, std:
 }
 
 std::size_t modelEnergyChannelCount(const ModelDescription& model) {
-  std::size_t registered = 0;
-  forEachRegisteredChannel(model, [&](const std::string&, const ChannelDeclaration& channel) {
-    registered += channel.unit == "W";
-  });
+  const std::size_t registered =
+      registeredChannelCount(model, [](const ChannelDeclaration& channel) { return channel.unit == "W"; });
   // One per power channel (unit W): each drive's power, and with the
   // dissipation channels each support's drag_power, contact's and ball
   // bearing's friction_power.
@@ -128,8 +137,8 @@ std::size_t modelEnergyChannelCount(const ModelDescription& model) {
 }
 
 std::size_t modelOutputChannelCount(const ModelDescription& model) {
-  std::size_t registered = 0;
-  forEachRegisteredChannel(model, [&](const std::string&, const ChannelDeclaration&) { ++registered; });
+  const std::size_t registered =
+      registeredChannelCount(model, [](const ChannelDeclaration&) { return true; });
   return registered + std::size(kLateralForce) *
              (model.magnetic_bearings.size() + model.fluid_film_bearings.size() +
               model.mounts.size()) +
